@@ -16,6 +16,7 @@ include: "rules/design.smk"
 include: "rules/profiles.smk"
 include: "rules/geometry.smk"
 include: "rules/track.smk"
+include: "rules/vehicle.smk"
 
 
 wildcard_constraints:
@@ -33,3 +34,4 @@ rule all:
         conicity=f"{RES}/geometry/conicity.csv",
         rail_comparison=f"{RES}/geometry/rail_comparison.csv",
         track=f"{RES}/track/irregularities.h5",
+        track_runs=expand(f"{RES}/runs/{{pid}}.h5", pid=PIDS),

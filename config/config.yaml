@@ -18,7 +18,7 @@ wheelset:
   r0_mm: 460.0
 
 contact:
-  creep_model: fastsim
+  creep_model: polach
   traction_bound: parabolic
   fastsim_grid: [20, 20]
   mu: 0.3
@@ -57,6 +57,11 @@ profiles:
 
 vehicle:
   speed_kmh: 200.0
+  parameters: null            # vehicle parameter file; null = the Manchester benchmark vehicle
+  dt_s: 2.5e-4                # fixed RK4 step, s
+  output_hz: 500.0            # sampling rate of the run's HDF5 output
+  contact_damping_kNs_per_m: 50.0   # normal contact damping per wheel at the static load (track damping)
+  length_km: null             # null = the whole track
 
 track:
   # Table 1 of the paper: one row per curve, then the straight

@@ -71,7 +71,7 @@ properties:
     default: {}
     additionalProperties: false
     properties:
-      creep_model: {enum: [fastsim, fastsim_modified, polach, kalker], default: fastsim}
+      creep_model: {enum: [fastsim, fastsim_modified, polach, kalker], default: polach}
       traction_bound: {enum: [parabolic, elliptic], default: parabolic}
       fastsim_grid:
         type: array
@@ -147,6 +147,11 @@ properties:
     additionalProperties: false
     properties:
       speed_kmh: {type: number, exclusiveMinimum: 0, maximum: 500, default: 200.0}
+      parameters: {type: ["string", "null"], default: null}
+      dt_s: {type: number, minimum: 1.0e-6, maximum: 2.0e-3, default: 2.5e-4}
+      output_hz: {type: number, minimum: 100, maximum: 10000, default: 500.0}
+      contact_damping_kNs_per_m: {type: number, minimum: 0, maximum: 1000, default: 50.0}
+      length_km: {type: ["number", "null"], exclusiveMinimum: 0, default: null}
   track:
     type: object
     default: {}

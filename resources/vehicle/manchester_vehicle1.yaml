@@ -27,6 +27,7 @@ geometry:                                        # m
   secondary_height: [0.8275, V, "A only; suspicious precision, to confirm"]
   primary_height: [0.46, V, "A"]
   bump_stop_height: [0.65, V, "A"]
+  floor_height: [1.2, M, "assumed: not in the benchmark; a usual passenger-coach floor height, for the EN 12299 floor positions"]
 primary:                                         # per axlebox: N/m, N s/m
   kx: [31.391e6, V, "A"]
   ky: [3.884e6, V, "A"]

@@ -173,6 +173,51 @@ def _cmd_recommend(args) -> int:
     return 0
 
 
+def _cmd_simulate(args) -> int:
+    from pathlib import Path
+
+    import yaml
+
+    from wpfts.profiles import wheel_profile
+    from wpfts.track.irregularities import read_irregularities, synthesise
+    from wpfts.track.layout import design_layout
+    from wpfts.vehicle.run import prepare_track_run
+    from wpfts.vehicle.simulate import write_run
+
+    path = Path(args.config)
+    try:
+        cfg = yaml.safe_load(path.read_text())
+    except (OSError, yaml.YAMLError) as e:
+        raise InputError(f"--config '{path}': cannot be read ({e})") from e
+    out = Path(args.out)
+    if out.suffix.lower() not in (".h5", ".hdf5"):
+        raise InputError(f"--out '{out}': the run is written as HDF5 (.h5)")
+    if args.length_km is not None and not args.length_km > 0:
+        raise InputError(f"--length-km {args.length_km}: must be > 0")
+    wheel = wheel_profile(args.wheel, cfg.get("baseline", {}).get("step_mm", 0.1) * 1e-3)
+    rail, ws = cfg.get("rail", {}), cfg.get("wheelset", {})
+    track_params = {"rail": args.rail, "cant": rail.get("cant", "1:40"), "gauge_mm": rail.get("gauge_mm", 1435.0),
+                    "gauge_depth_mm": rail.get("gauge_depth_mm", 14.0),
+                    "flange_back_mm": ws.get("flange_back_mm", 1360.0), "r0_mm": ws.get("r0_mm", 460.0)}
+    tc = cfg["track"]
+    ic = tc.get("irregularities", {})
+    layout = design_layout(tc["curves"], tc["straight_m"], tc.get("transitions", "shared"), tc.get("directions"))
+    if ic.get("file"):
+        irr = read_irregularities(ic["file"])
+    else:
+        irr = synthesise(ic.get("spectrum", "tbt3352"), layout.length, ic.get("step_m", 0.25),
+                         tuple(ic.get("wavelengths_m", (2.0, 200.0))), cfg.get("seeds", {}).get("irregularities", 0))
+    vehicle = dict(cfg.get("vehicle", {}))
+    if args.length_km is not None:
+        vehicle["length_km"] = args.length_km
+    sim = prepare_track_run(wheel, track_params, tc, irr, cfg.get("contact", {}), vehicle, cfg.get("geometry"))
+    res = sim.run()
+    write_run(res, out, attrs={"profile": wheel.name, "rail": args.rail})
+    print(f"{wheel.name} on {args.rail}: {res.status} ({res.reason}); {res.t[-1]:.1f} s simulated over "
+          f"{res.s[-1] - res.s[0]:.0f} m; wall time {res.wall_time:.1f} s; real-time factor {res.real_time_factor:.1f}")
+    return 0 if res.status == "ok" else 1
+
+
 def _track_args(p):
     p.add_argument("--wheel", default="S1002", help="wheel profile: name (S1002) or file (.csv, .prw) [S1002]")
     p.add_argument("--rail", default="60E2", help="rail: 60E1, 60E1_railA, 60E2, EN15302_railA or a file [60E2]")
@@ -249,6 +294,17 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--seed", type=int, default=12299, help="PSO seed [12299]")
     r.add_argument("--json", action="store_true", help="print the result as JSON")
     r.set_defaults(func=_cmd_recommend)
+
+    v = sub.add_parser("simulate", help="run the vehicle over the configured virtual track with one wheel profile",
+                       description="Run the rigid vehicle (both wheels W) on rail R over the track of --config at "
+                                   "its vehicle.speed_kmh; writes every channel to HDF5 and prints the wall time "
+                                   "and the real-time factor.")
+    v.add_argument("--wheel", default="S1002", help="wheel profile: name (S1002) or file (.csv, .prw) [S1002]")
+    v.add_argument("--rail", default="60E2", help="rail: 60E1, 60E1_railA, 60E2, EN15302_railA or a file [60E2]")
+    v.add_argument("--config", default="config/config.yaml", help="workflow config [config/config.yaml]")
+    v.add_argument("--length-km", type=float, default=None, help="run only the first L km of the track")
+    v.add_argument("--out", required=True, help="output HDF5 file (.h5)")
+    v.set_defaults(func=_cmd_simulate)
     return ap
 
 

@@ -215,3 +215,67 @@ def table_kernel(y, order, roll, sR, zR, dzR, r0R, sL, zL, dzL, r0L, b, psi, Y0R
         g2R[j], f2R[j] = secondary_min(sR, zR, dzR, 1.0, b, r0R, yw, phi[j], psi, False, Y0R, dYR, ZrR, c, fR[j])
         g2L[j], f2L[j] = secondary_min(sL, zL, dzL, -1.0, b, r0L, yw, phi[j], psi, True, Y0L, dYL, ZrL, c, fL[j])
     return phi, ok, gR, fR, gL, fL, g2R, f2R, g2L, f2L
+
+
+@njit(cache=True)
+def interpenetration_region(s, z, dz, sigma, b, r0, yw, phi, psi, mirror, Y0, dY, Zr, c, f_contact, depth):
+    """The region of the wheel around the contact station ``f_contact`` where the rigid gap (relative to
+    its value there) is below ``depth`` (coarse stations every c): the virtual interpenetration of the
+    wheel at the approach ``depth``. Returns (s_c, Y_c, tan_gamma_c, half_width, lo_s, hi_s): the
+    interpenetration-weighted position on the wheel (EN 13715 y), lateral track position (wheelset centre at
+    0), contact angle (slope of the trace line, sign as in the contact table), the half-width (m, with
+    linear crossings), the region's ends on the wheel, and the rigid gap at the contact station (the
+    height, Z down, to which the wheelset must be lowered for this patch to touch)."""
+    n = s.size
+    jp = int(round(f_contact))
+    if jp < 1:
+        jp = 1
+    if jp > n - 2:
+        jp = n - 2
+    g0 = gap_at(jp, s, z, dz, sigma, b, r0, yw, phi, psi, mirror, Y0, dY, Zr)
+    sw = 0.0
+    ss = 0.0
+    sy = 0.0
+    st = 0.0
+    ends = np.empty(2)
+    for direction in range(2):
+        step = c if direction == 0 else -c
+        j = jp
+        gprev = 0.0
+        while True:
+            jn = j + step
+            if jn < 1 or jn > n - 2:
+                ends[direction] = s[j]
+                break
+            gn = gap_at(jn, s, z, dz, sigma, b, r0, yw, phi, psi, mirror, Y0, dY, Zr) - g0
+            if gn >= depth:
+                t = (depth - gprev) / (gn - gprev) if gn > gprev else 0.0
+                ends[direction] = s[j] + t * (s[jn] - s[j])
+                break
+            j = jn
+            gprev = gn
+    lo = min(ends[0], ends[1])
+    hi = max(ends[0], ends[1])
+    j0 = int(np.ceil((lo - s[0]) / (s[1] - s[0])))
+    j1 = int(np.floor((hi - s[0]) / (s[1] - s[0])))
+    if j0 < 1:
+        j0 = 1
+    if j1 > n - 2:
+        j1 = n - 2
+    k = max(1, (j1 - j0) // 200)  # about 200 weighted samples
+    for j in range(j0, j1 + 1, k):
+        w = depth - (gap_at(j, s, z, dz, sigma, b, r0, yw, phi, psi, mirror, Y0, dY, Zr) - g0)
+        if w <= 0.0:
+            continue
+        X, Y, Z = trace_point(s[j], z[j], dz[j], sigma, b, r0, phi, psi)
+        _, Ym, Zm = trace_point(s[j - 1], z[j - 1], dz[j - 1], sigma, b, r0, phi, psi)
+        _, Yp, Zp = trace_point(s[j + 1], z[j + 1], dz[j + 1], sigma, b, r0, phi, psi)
+        slope = (Zp - Zm) / (Yp - Ym)
+        sw += w
+        ss += w * s[j]
+        sy += w * Y
+        st += w * (-slope if sigma > 0 else slope)
+    if sw <= 0.0:
+        X, Y, Z = trace_point(s[jp], z[jp], dz[jp], sigma, b, r0, phi, psi)
+        return s[jp], Y, 0.0, 0.5 * (hi - lo), lo, hi, g0
+    return ss / sw, sy / sw, st / sw, 0.5 * (hi - lo), lo, hi, g0

@@ -184,3 +184,18 @@ def write_irregularities_csv(irr: Irregularities, path) -> None:
                        "z_left_mm": irr.z_left * 1e3, "z_right_mm": irr.z_right * 1e3})
     write_csv_table(df, path, header=f"track irregularities: {irr.source}\nlateral + towards the right rail, "
                                      "vertical + down; mm")
+
+
+def read_irregularities_h5(path: str | os.PathLike) -> Irregularities:
+    """The irregularities written by the workflow's ``track`` rule (group ``irregularities``, m)."""
+    import h5py
+
+    from wpfts.files import H5_LOCKING
+
+    try:
+        with h5py.File(path, "r", locking=H5_LOCKING) as f:
+            g = f["irregularities"]
+            return Irregularities(*(g[k][()] for k in ("s", "y_left", "y_right", "z_left", "z_right")),
+                                  str(g.attrs.get("source", Path(path).name)))
+    except (OSError, KeyError) as e:
+        raise InputError(f"irregularity file '{path}': cannot be read as the track rule's HDF5 ({e})") from e

@@ -26,7 +26,7 @@ REQUIRED = {
     "inertias": ("wheelset", "bogie", "carbody"),
     "geometry": ("wheel_radius", "flange_back", "primary_semi_spacing", "secondary_semi_spacing",
                  "bogie_semi_wheelbase", "bogie_semi_spacing", "carbody_cg_height", "bogie_cg_height",
-                 "wheelset_cg_height", "secondary_height", "primary_height", "bump_stop_height"),
+                 "wheelset_cg_height", "secondary_height", "primary_height", "bump_stop_height", "floor_height"),
     "primary": ("kx", "ky", "kz", "cx", "cy", "cz"),
     "secondary": ("kx", "ky", "kz", "cx", "cy", "cz", "yaw_stiffness", "anti_roll"),
     "bump_stop": ("clearance", "deflection", "force"),

@@ -1,0 +1,320 @@
+"""The rigid vehicle as arrays for the compiled equations of motion (:mod:`wpfts.vehicle._kernel`).
+
+* :func:`vehicle_model` — the Manchester benchmark vehicle from its parameter file: car body, two bogies,
+  four wheelsets; primary and secondary springs and dampers in three directions per axlebox and bogie side,
+  secondary yaw stiffness and anti-roll bar, nonlinear lateral bump stops.
+* :func:`single_wheelset` — one wheelset carrying a constant vertical load, no suspension (the classic
+  kinematic-oscillation check).
+* :func:`wheel_rail_table` — the elastic-contact look-up table of a profile pair: for every lateral
+  displacement the rigid contact (roll from the two-wheel condition) and its second gap minimum, each
+  replaced by its *virtual interpenetration region* at the static approach (where the rigid gap is below
+  it): the patch's position, contact angle and lateral arm are the interpenetration-weighted means over
+  the region and its lateral relative curvature is the secant one, B = δ·cos³γ/w² (w the region's
+  half-width). Where the rigid contact jumps across a flat (conformal) stretch of the gap, the region
+  spans both points and the patch moves continuously instead of jumping; two separate regions (tread
+  and flange) stay two patches. Per side two patch slots follow the patches by continuity, and every
+  slot carries its Hertz stiffness K_H and semi-axes at 1 N.
+
+Model description and its simplifications: ``docs/model.md`` §15.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from wpfts.contact.hertz import K_E, M_MAJOR, N_MINOR, THETA, hertz_kernel
+from wpfts.errors import InputError
+from wpfts.geometry import _kernels as GK
+from wpfts.geometry.contact import COARSE, STATION, _Stations
+from wpfts.geometry.layout import TrackGeometry
+from wpfts.vehicle import _kernel as K
+from wpfts.vehicle.parameters import G_ACC, VehicleParameters, load_vehicle
+
+#: smallest lateral relative curvature B (1/m) given to Hertz: conformal (flange-root) contacts are clamped
+B_MIN = 0.5
+
+
+@dataclass
+class VehicleModel:
+    """Bodies, suspension elements and output points of a rigid vehicle (see :mod:`wpfts.vehicle._kernel`)."""
+
+    names: list[str]
+    bodies: np.ndarray
+    ws: np.ndarray
+    eli: np.ndarray
+    elf: np.ndarray
+    rof: np.ndarray
+    bump: np.ndarray
+    floor: np.ndarray
+    floor_names: list[str]
+    wheel_load: float  # static vertical force per wheel, N
+    parameters: VehicleParameters | None = None
+
+    @property
+    def nb(self) -> int:
+        return self.bodies.shape[0]
+
+    @property
+    def nw(self) -> int:
+        return self.ws.size
+
+
+def _body(m, inertia, xoff, h, fz=0.0, pitch=True, r0=0.0):
+    return [m, inertia[0], inertia[1], inertia[2], xoff, h, fz, 1.0 if pitch else 0.0, r0, 0.0]
+
+
+def vehicle_model(params: VehicleParameters | None = None, floor_height: float | None = None) -> VehicleModel:
+    """The four-axle vehicle of ``params`` (default: the Manchester benchmark vehicle)."""
+    p = params or load_vehicle()
+    g = G_ACC
+    mw, mb, mc = p["masses.wheelset"], p["masses.bogie"], p["masses.carbody"]
+    Iw, Ib, Ic = p["inertias.wheelset"], p["inertias.bogie"], p["inertias.carbody"]
+    a, lb = p["geometry.bogie_semi_wheelbase"], p["geometry.bogie_semi_spacing"]
+    d1, d2 = p["geometry.primary_semi_spacing"], p["geometry.secondary_semi_spacing"]
+    hc, hb, hw = p["geometry.carbody_cg_height"], p["geometry.bogie_cg_height"], p["geometry.wheelset_cg_height"]
+    h1, h2, hbs = p["geometry.primary_height"], p["geometry.secondary_height"], p["geometry.bump_stop_height"]
+    r0 = p["geometry.wheel_radius"]
+    hf = p["geometry.floor_height"] if floor_height is None else floor_height
+    names = ["carbody", "bogie1", "bogie2", "wheelset1", "wheelset2", "wheelset3", "wheelset4"]
+    xb = [lb, -lb]
+    xw = [lb + a, lb - a, -lb + a, -lb - a]
+    bodies = [_body(mc, Ic, 0.0, hc), _body(mb, Ib, xb[0], hb), _body(mb, Ib, xb[1], hb)]
+    bodies += [_body(mw, Iw, x, hw, pitch=False, r0=r0) for x in xw]
+    eli, elf, rof = [], [], []
+    pr, se = p.values["primary"], p.values["secondary"]
+    for k in range(4):  # primary: per axlebox, bogie (parent) -> wheelset (child)
+        j = 1 + k // 2
+        for sgn in (1.0, -1.0):
+            eli.append([j, 3 + k, 0, 1])
+            elf.append([xw[k] - xb[k // 2], sgn * d1, hb - h1, 0.0, sgn * d1, hw - h1,
+                        pr["kx"], pr["ky"], pr["kz"], pr["cx"], pr["cy"], pr["cz"],
+                        0.0, 0.0, (mc + 2 * mb) * g / 8])
+    for j in range(2):  # secondary: per bogie side, car body (parent) -> bogie (child)
+        for sgn in (1.0, -1.0):
+            eli.append([0, 1 + j, 0, 0])
+            elf.append([xb[j], sgn * d2, hc - h2, 0.0, sgn * d2, hb - h2,
+                        se["kx"], se["ky"], se["kz"], se["cx"], se["cy"], se["cz"], 0.0, 0.0, mc * g / 4])
+        eli.append([0, 1 + j, 1, 0])  # lateral bump stop
+        elf.append([xb[j], 0.0, hc - hbs, 0.0, 0.0, hb - hbs] + [0.0] * 9)
+        rof.append([0, 1 + j, se["anti_roll"], se["yaw_stiffness"], 0.0, 0.0])
+    bs = p.values["bump_stop"]
+    bump = np.column_stack([bs["deflection"], bs["force"]])
+    floor = np.array([[lb, 0.0, hc - hf], [0.0, 0.0, hc - hf], [-lb, 0.0, hc - hf]])
+    M = mc + 2 * mb + 4 * mw
+    return VehicleModel(names, np.array(bodies, float), np.arange(3, 7), np.array(eli, np.int64),
+                        np.array(elf, float), np.array(rof, float).reshape(-1, 6), bump, floor,
+                        ["bogie1", "centre", "bogie2"], M * g / 8, p)
+
+
+def single_wheelset(mass: float = 1813.0, inertia=(1120.0, 112.0, 1120.0), load_per_wheel: float = 54.55e3,
+                    r0: float = 0.46) -> VehicleModel:
+    """One free wheelset pressed on the rails by a constant load (no suspension, no car body)."""
+    fz = 2 * load_per_wheel - mass * G_ACC
+    bodies = np.array([_body(mass, inertia, 0.0, r0, fz=fz, pitch=False, r0=r0)], float)
+    return VehicleModel(["wheelset1"], bodies, np.array([0]), np.zeros((0, 4), np.int64), np.zeros((0, 15)),
+                        np.zeros((0, 6)), np.array([[1.0, 0.0], [2.0, 0.0]]), np.zeros((0, 3)), [],
+                        load_per_wheel)
+
+
+# ------------------------------------------------------------------------ wheel–rail look-up table
+@dataclass
+class WheelRailTable:
+    """Elastic-contact look-up table (see :mod:`wpfts.vehicle._kernel`): ``ctab[ny, side, slot, NCT]``,
+    ``cwt[ny, 2]`` (axle height relative to the centred position, roll), uniform y from ``y0`` step ``dy``."""
+
+    y: np.ndarray
+    ctab: np.ndarray
+    cwt: np.ndarray
+    r_ref: float  # mean rolling radius of the centred wheelset, m
+    meta: dict
+
+    @property
+    def y0(self) -> float:
+        return float(self.y[0])
+
+    @property
+    def dy(self) -> float:
+        return float(self.y[1] - self.y[0])
+
+
+def _hertz_columns(kw_long, kw_lat, kr_lat, E, nu):
+    A = 0.5 * kw_long
+    B = np.maximum(0.5 * (kw_lat + kr_lat), B_MIN)
+    out = np.empty((A.size, 3))
+    for k in range(A.size):  # table set-up, a few hundred rows
+        a1, b1, _, d1 = hertz_kernel(A[k], B[k], 1.0, E, nu, THETA, M_MAJOR, N_MINOR, K_E)
+        out[k] = d1**-1.5, a1, b1
+    return out
+
+
+def wheel_rail_table(geometry: TrackGeometry, y=None, E: float = 2.1e11, nu: float = 0.28,
+                     wheel_load: float = 54.55e3) -> WheelRailTable:
+    """The elastic-contact table of a wheelset on its rails: each wheel's contact patches at zero roll
+    relative to the rails (the penetration is linearised in the small elastic roll, not about a rigid
+    roll that in flange contact would lift the wheelset by millimetres), see the module text."""
+    table = geometry.table(y=y, roll=False)
+    y = np.asarray(table.y, float)
+    if y.size < 5 or np.any(np.diff(y) <= 0) or np.ptp(np.diff(y)) > 1e-9:
+        raise InputError("contact table: the vehicle model needs a uniform, increasing lateral grid")
+    ny = y.size
+    i0 = int(np.argmin(np.abs(y)))
+    # reference approach: the static one of the centred wheelset by Hertz at the rigid contact points
+    A0 = 0.5 * table["k_wheel_long_right"][i0]
+    B0 = max(0.5 * (table["k_wheel_lat_right"][i0] + table["k_rail_lat_right"][i0]), B_MIN)
+    cg0 = np.cos(np.arctan(table["tan_gamma_right"][i0]))
+    d1 = hertz_kernel(A0, B0, 1.0, E, nu, THETA, M_MAJOR, N_MINOR, K_E)[3]
+    depth = (wheel_load / cg0 * d1**1.5) ** (2 / 3) / cg0
+    ws = geometry.wheelset
+    ctab = np.zeros((ny, 2, 2, K.NCT))
+    for side_i, side in enumerate(("right", "left")):
+        sgn = 1.0 if side == "right" else -1.0
+        prof = ws.right if side == "right" else ws.left
+        r0 = ws.r0_right if side == "right" else ws.r0_left
+        rail = geometry.rail_right if side == "right" else geometry.rail_left
+        st = _Stations.of(prof)
+        cand = [np.zeros((ny, K.NCT)), np.zeros((ny, K.NCT))]
+        for i in range(ny):  # table set-up, outside the time loop: one region search per row and patch
+            regions = []
+            for suf in ("", "2"):
+                s_i = table[f"s{suf}_{side}"][i]
+                if not np.isfinite(s_i):
+                    continue
+                f = (s_i - st.s[0]) / STATION
+                sc, Yc, tg, w, lo, hi, g0 = GK.interpenetration_region(
+                    st.s, st.z, st.dz, sgn, ws.b, r0, y[i], 0.0, 0.0, side == "left",
+                    rail.Y0, rail.dY, rail.Z, COARSE, f, depth)
+                if suf == "2" and regions and (regions[0][4] <= s_i <= regions[0][5]
+                                               or lo <= regions[0][0] <= hi):
+                    continue  # the second minimum lies inside the first region (or overlaps it): one patch
+                regions.append((sc, Yc, tg, w, lo, hi, g0))
+            for k, (sc, Yc, tg, w, lo, hi, gap) in enumerate(regions):
+                zc = float(np.interp(sc, st.s, st.z))
+                r = r0 + zc
+                gam = np.arctan(tg)
+                A = 0.5 * np.cos(gam) / r
+                B = max(depth * np.cos(gam) ** 3 / max(w, 1e-5) ** 2, B_MIN)
+                a1, b1, _, dd = hertz_kernel(A, B, 1.0, E, nu, THETA, M_MAJOR, N_MINOR, K_E)
+                c = cand[k][i]
+                c[K.CT_PRESENT] = 1.0
+                c[K.CT_GAP] = gap  # rigid height of this patch (made relative below)
+                c[K.CT_ARM] = sgn * Yc
+                c[K.CT_R] = r
+                c[K.CT_COS], c[K.CT_SIN] = np.cos(gam), np.sin(gam)
+                c[K.CT_KH], c[K.CT_A1], c[K.CT_B1] = dd**-1.5, a1, b1
+                c[K.CT_S] = sc
+        # slots by continuity from the centred position outwards (matching on the position on the wheel)
+        ctab[i0, side_i, 0] = cand[0][i0]
+        ctab[i0, side_i, 1] = cand[1][i0]
+        for direction in (1, -1):
+            prev = i0
+            for i in range(i0 + direction, ny if direction > 0 else -1, direction):  # table set-up only
+                c0, c1 = cand[0][i], cand[1][i]
+                p0, p1 = ctab[prev, side_i, 0], ctab[prev, side_i, 1]
+
+                def dist(c, pslot):
+                    if c[K.CT_PRESENT] < 0.5 or pslot[K.CT_PRESENT] < 0.5:
+                        return 1.0  # m: no match
+                    return abs(c[K.CT_S] - pslot[K.CT_S])
+
+                keep = dist(c0, p0) + dist(c1, p1) <= dist(c0, p1) + dist(c1, p0)
+                if p0[K.CT_PRESENT] < 0.5 and p1[K.CT_PRESENT] < 0.5:
+                    keep = True
+                elif c1[K.CT_PRESENT] < 0.5:  # one patch: it goes where it continues a patch best
+                    keep = dist(c0, p0) <= dist(c0, p1)
+                ctab[i, side_i, 0], ctab[i, side_i, 1] = (c0, c1) if keep else (c1, c0)
+                prev = i
+    _extend_patches(ctab, i0)
+    # patch heights relative to the centred wheelset's contact height (mean of both wheels)
+    z_ref = 0.5 * (ctab[i0, 0, 0, K.CT_GAP] + ctab[i0, 1, 0, K.CT_GAP])
+    ctab[..., K.CT_GAP] = np.where(ctab[..., K.CT_PRESENT] > 0.5, ctab[..., K.CT_GAP] - z_ref, 0.0)
+    cwt = np.zeros((ny, 2))  # penetrations are measured from the patch heights directly (zero-roll table)
+    r_ref = 0.5 * (ctab[i0, 0, 0, K.CT_R] + ctab[i0, 1, 0, K.CT_R])
+    meta = dict(table.meta)
+    meta["reference_approach_m"] = depth
+    return WheelRailTable(y, ctab, cwt, float(r_ref), meta)
+
+
+def _extend_patches(ctab, i0, margin: float = 5e-4):
+    """Where a patch slot appears (or vanishes) from one row to the next, extend it into the rows where it
+    is absent with its geometry frozen and its height extrapolated along its own slope, until it lies
+    ``margin`` above the other patch: a flange that the rigid search finds only once it is the lowest
+    point then approaches its rail continuously instead of appearing already pressed in."""
+    ny = ctab.shape[0]
+    for side in range(2):
+        for slot in range(2):
+            other = 1 - slot
+            for direction in (1, -1):
+                i = i0
+                while 0 <= i + direction < ny:
+                    j = i + direction
+                    here, there = ctab[i, side, slot], ctab[j, side, slot]
+                    if here[K.CT_PRESENT] < 0.5 and there[K.CT_PRESENT] > 0.5:
+                        # appears at j: fill back towards the centre
+                        k2 = j + direction
+                        if 0 <= k2 < ny and ctab[k2, side, slot, K.CT_PRESENT] > 0.5:
+                            slope = ctab[k2, side, slot, K.CT_GAP] - there[K.CT_GAP]
+                        else:
+                            slope = 0.0
+                        k = i
+                        steps = 1
+                        while 0 <= k < ny and ctab[k, side, slot, K.CT_PRESENT] < 0.5:
+                            h = there[K.CT_GAP] - slope * steps
+                            ref = ctab[k, side, other]
+                            if ref[K.CT_PRESENT] < 0.5 or h > ref[K.CT_GAP] + margin or slope >= 0.0:
+                                break
+                            ctab[k, side, slot] = there
+                            ctab[k, side, slot, K.CT_GAP] = h
+                            k -= direction
+                            steps += 1
+                    elif here[K.CT_PRESENT] > 0.5 and there[K.CT_PRESENT] < 0.5:
+                        # vanishes at j: fill forward away from the centre
+                        k0 = i - direction
+                        if 0 <= k0 < ny and ctab[k0, side, slot, K.CT_PRESENT] > 0.5:
+                            slope = here[K.CT_GAP] - ctab[k0, side, slot, K.CT_GAP]
+                        else:
+                            slope = 0.0
+                        k = j
+                        steps = 1
+                        while 0 <= k < ny and ctab[k, side, slot, K.CT_PRESENT] < 0.5:
+                            h = here[K.CT_GAP] + slope * steps
+                            ref = ctab[k, side, other]
+                            if ref[K.CT_PRESENT] < 0.5 or h > ref[K.CT_GAP] + margin or slope <= 0.0:
+                                break
+                            ctab[k, side, slot] = here
+                            ctab[k, side, slot, K.CT_GAP] = h
+                            k += direction
+                            steps += 1
+                        i = k - direction if k != j else i
+                    i += direction
+
+
+def static_penetration(wrt: WheelRailTable, wheel_load: float) -> float:
+    """Vertical approach Δz (m) of the centred wheelset at which both wheels carry ``wheel_load`` (vertical)."""
+    i0 = int(np.argmin(np.abs(wrt.y)))
+
+    def vertical(dz):
+        tot = 0.0
+        for side in range(2):
+            for slot in range(2):
+                c = wrt.ctab[i0, side, slot]
+                if c[K.CT_PRESENT] < 0.5:
+                    continue
+                d = c[K.CT_COS] * (dz - c[K.CT_GAP])
+                if d > 0:
+                    tot += c[K.CT_KH] * d**1.5 * c[K.CT_COS]
+        return tot - 2 * wheel_load
+
+    lo, hi = 0.0, 1e-4
+    while vertical(hi) < 0:
+        hi *= 2
+        if hi > 0.05:
+            raise InputError("static wheel load: no penetration carries the load (contact table broken?)")
+    for _ in range(200):  # bisection to machine precision
+        mid = 0.5 * (lo + hi)
+        if vertical(mid) < 0:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)

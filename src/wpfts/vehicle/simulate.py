@@ -1,0 +1,405 @@
+"""Time-domain runs of the rigid vehicle on the virtual track, and their HDF5 output.
+
+:func:`track_arrays` turns a design layout and irregularities into the track table of the compiled model;
+:func:`simulate` integrates the model (fixed-step RK4, compiled) in chunks of one second of simulated time,
+so a derailment, a divergence or a caller's stop condition ends the run with a recorded reason;
+:func:`write_run` / :func:`read_run` store a run with every channel named and its units.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from dataclasses import dataclass, field
+
+import h5py
+import numpy as np
+from scipy.interpolate import CubicSpline
+
+from wpfts.contact.creep import BOUNDS, MODEL_ID, POLACH_2005
+from wpfts.contact.kalker import TABLE as KALKER_TABLE
+from wpfts.errors import InputError
+from wpfts.files import H5_LOCKING, atomic_path
+from wpfts.track.irregularities import B_HALF, Irregularities
+from wpfts.track.layout import TrackLayout
+from wpfts.vehicle import _kernel as K
+from wpfts.vehicle.model import VehicleModel, WheelRailTable, static_penetration
+from wpfts.vehicle.parameters import G_ACC
+
+CONTACT_FIELDS = ("N", "Fx", "Fy", "Mz", "xi", "eta", "spin", "s_wheel", "a", "b", "Tgamma", "Q", "Y")
+CONTACT_UNITS = ("N", "N", "N", "N m", "1", "1", "1/m", "m", "m", "m", "N", "N", "N")
+STATUS = {K.OK: "ok", K.DERAILED: "derailed", K.DIVERGED: "diverged", K.TOO_SLOW: "stopped"}
+
+
+@dataclass(frozen=True)
+class TrackInput:
+    """The track table of the compiled model (see :mod:`wpfts.vehicle._kernel`) and its length."""
+
+    table: np.ndarray
+    ds: float
+    length: float
+    description: str
+
+
+def track_arrays(layout: TrackLayout | None = None, irregularities: Irregularities | None = None,
+                 length: float | None = None, ds: float = 0.05, ramp_m: float = 100.0,
+                 ramp_start_m: float = 25.0) -> TrackInput:
+    """Track table from a layout (default: straight) and irregularities (default: none) over ``length`` m.
+
+    The layout's signs (curvature + to the left) are turned into the model's (Y to the right); the
+    irregularities are zero up to ``ramp_start_m`` (longer than the vehicle, which starts there) and fade
+    in over the next ``ramp_m`` metres (cosine ramp), so that the run starts in the static equilibrium. The irregularities are interpolated by cubic splines onto the
+    fine grid ``ds``: the compiled look-up is linear, and a linear interpolation of the coarser irregularity
+    grid (0.25 m) has slope kinks that excite the wheelset on its contact stiffness at V/0.25 m (≈ 220 Hz at
+    200 km/h; measured: 6 kN RMS of spurious wheel-load noise, gone with the spline).
+    """
+    if layout is not None:
+        L = layout.length if length is None else float(length)
+        if L > layout.length + 1e-6:
+            raise InputError(f"track run: length {L:.0f} m exceeds the layout's {layout.length:.0f} m")
+        kl0, h0 = layout.at([0.0, layout.length])
+        if np.any(np.abs(kl0) > 1e-12) or np.any(np.abs(h0) > 1e-9):
+            raise InputError("track layout does not close: the track must begin and end on level straight track "
+                             "(zero curvature and cant), so that the vehicle starts and stops in equilibrium")
+    else:
+        if length is None or not length > 0:
+            raise InputError("track run: a straight track needs a length > 0")
+        L = float(length)
+    n = int(np.ceil(L / ds)) + 2
+    s = np.arange(n) * ds
+    tab = np.zeros((n, 9))
+    if layout is not None:
+        sc = np.minimum(s, layout.length)
+        k, _ = layout.at(sc)
+        tab[:, 0] = -k
+        tab[:, 1] = -layout.cant_angle(sc)
+        th = np.concatenate([[0.0], np.cumsum(0.5 * (tab[1:, 0] + tab[:-1, 0]) * ds)])
+        tab[:, 2] = th
+        tab[:, 3] = np.concatenate([[0.0], np.cumsum(0.5 * (th[1:] + th[:-1]) * ds)])
+    desc = "straight" if layout is None else f"layout {layout.length:.0f} m"
+    if irregularities is not None:
+        irr = irregularities
+        if irr.s[-1] < L - 1e-6:
+            raise InputError(f"irregularities cover {irr.s[-1]:.0f} m; the run needs {L:.0f} m")
+        c = irr.components()
+        u = np.clip((s - ramp_start_m) / max(ramp_m, 1e-9), 0.0, 1.0)
+        ramp = 0.5 * (1 - np.cos(np.pi * u))
+        sc = np.minimum(s, irr.s[-1])
+        tab[:, 6] = ramp * CubicSpline(irr.s, c["alignment"])(sc)
+        tab[:, 7] = ramp * CubicSpline(irr.s, c["vertical"])(sc)
+        tab[:, 8] = ramp * CubicSpline(irr.s, c["cross_level"])(sc) / (2 * B_HALF)
+        desc += f", irregularities: {irr.source} (gauge variation not used)"
+    return TrackInput(tab, ds, L, desc)
+
+
+@dataclass
+class RunSettings:
+    """Numerical and contact settings of a run (SI)."""
+
+    creep_model: str = "polach"
+    mu: float = 0.3
+    G: float = 82e9
+    nu: float = 0.28
+    traction_bound: str = "parabolic"
+    fastsim_grid: tuple[int, int] = (20, 20)
+    polach_extension: bool = False
+    contact_damping: float = 50e3  # N s/m per wheel at the static load (Hunt–Crossley form)
+    dt: float = 2.5e-4
+    output_hz: float = 500.0
+    y_max: float = 0.0149  # m: lateral displacement beyond which the run counts as derailed (table edge)
+    v_min: float = 0.5
+
+    def check(self):
+        if self.creep_model not in MODEL_ID:
+            raise InputError(f"creep model '{self.creep_model}': one of {', '.join(MODEL_ID)}")
+        if not (1e-6 <= self.dt <= 2e-3):
+            raise InputError(f"vehicle.dt_s = {self.dt!r}: the explicit step must lie in 1e-6 … 2e-3 s")
+        if not (self.output_hz * self.dt <= 1.0 and self.output_hz >= 100):
+            raise InputError(f"vehicle.output_hz = {self.output_hz!r}: at least 100 Hz and at most 1/dt")
+        if not (0 < self.mu < 1.5 and self.G > 0 and 0 <= self.nu < 0.5 and self.contact_damping >= 0):
+            raise InputError("contact settings: need 0 < mu < 1.5, G > 0, 0 <= nu < 0.5, damping >= 0")
+
+
+@dataclass
+class RunResult:
+    """Recorded channels of a run and how it ended."""
+
+    rec: np.ndarray
+    nb: int
+    nw: int
+    nf: int
+    body_names: list[str]
+    floor_names: list[str]
+    status: str
+    reason: str
+    wall_time: float
+    meta: dict = field(default_factory=dict)
+
+    @property
+    def t(self):
+        return self.rec[:, 0]
+
+    @property
+    def s(self):
+        return self.rec[:, 1]
+
+    @property
+    def V(self):
+        return self.rec[:, 2]
+
+    def _block(self, k):
+        n = self.nb * K.NQ
+        return self.rec[:, 3 + k * n: 3 + (k + 1) * n].reshape(-1, self.nb, K.NQ)
+
+    @property
+    def q(self):
+        return self._block(0)
+
+    @property
+    def qd(self):
+        return self._block(1)
+
+    @property
+    def qdd(self):
+        return self._block(2)
+
+    @property
+    def y_rel(self):
+        o = 3 + 3 * self.nb * K.NQ
+        return self.rec[:, o:o + self.nw]
+
+    def contact(self, name: str) -> np.ndarray:
+        """(n, wheelset, side [right, left], patch slot) array of contact field ``name``."""
+        j = CONTACT_FIELDS.index(name)
+        o = 3 + 3 * self.nb * K.NQ + self.nw
+        c = self.rec[:, o:o + self.nw * 4 * K.NF].reshape(-1, self.nw, 2, 2, K.NF)
+        return c[..., j]
+
+    @property
+    def floor_acc(self):
+        """(n, position, [lateral, vertical]) floor accelerations, m/s²."""
+        o = 3 + 3 * self.nb * K.NQ + self.nw + self.nw * 4 * K.NF
+        return self.rec[:, o:o + 2 * self.nf].reshape(-1, self.nf, 2)
+
+    @property
+    def fs(self) -> float:
+        return float(self.meta["output_hz"])
+
+    @property
+    def real_time_factor(self) -> float:
+        """Simulated time over wall time."""
+        return float(self.t[-1] - self.t[0]) / self.wall_time if self.wall_time > 0 and self.t.size else 0.0
+
+
+def _pars(settings: RunSettings, V0, acc, s0, alpha):
+    par = np.zeros(K.NPAR)
+    par[K.P_G] = G_ACC
+    par[K.P_V0] = V0
+    par[K.P_ACC] = acc
+    par[K.P_S0] = s0
+    par[K.P_MU] = settings.mu
+    par[K.P_GMOD] = settings.G
+    par[K.P_NU] = settings.nu
+    par[K.P_MODEL] = MODEL_ID[settings.creep_model]
+    par[K.P_NX], par[K.P_NY] = settings.fastsim_grid
+    par[K.P_BOUND] = BOUNDS[settings.traction_bound]
+    par[K.P_EXT] = 1.0 if settings.polach_extension else 0.0
+    par[K.P_HC_ALPHA] = alpha
+    par[K.P_VMIN] = settings.v_min
+    par[K.P_YMAX] = settings.y_max
+    return par
+
+
+class Simulation:
+    """A model on a track with its contact table, ready to integrate; the state can be set and stepped."""
+
+    def __init__(self, model: VehicleModel, wrt: WheelRailTable, track: TrackInput, speed: float,
+                 accel: float = 0.0, settings: RunSettings | None = None, s_start: float | None = None):
+        self.settings = settings or RunSettings()
+        self.settings.check()
+        if not speed > self.settings.v_min:
+            raise InputError(f"vehicle speed {speed!r} m/s must be > {self.settings.v_min} m/s")
+        self.model, self.wrt, self.track = model, wrt, track
+        self.bodies = model.bodies.copy()
+        self.bodies[model.ws, 8] = wrt.r_ref
+        self.dz0 = static_penetration(wrt, model.wheel_load)
+        self.bodies[model.ws, 9] = self.dz0
+        x = model.bodies[:, 4]
+        self.s_start = float(-x.min() + 1.0) if s_start is None else float(s_start)
+        self.available = track.length - 1.0 - x.max() - self.s_start
+        if self.available <= 0:
+            raise InputError(f"track of {track.length:.0f} m is too short for the vehicle")
+        alpha = self.settings.contact_damping / model.wheel_load
+        self.par = _pars(self.settings, speed, accel, self.s_start, alpha)
+        self.polach_par = np.array(POLACH_2005["dry"], float)
+        self.state = np.zeros(2 * model.nb * K.NQ)
+        self.t = 0.0
+        self.y_max = min(self.settings.y_max, abs(wrt.y[0]) - wrt.dy, wrt.y[-1] - wrt.dy)
+        self.par[K.P_YMAX] = self.y_max
+        self._settle()
+
+    def _settle(self):
+        """Static approach of the wheelsets including the spin creep forces of the centred running state
+        (secant iterations on the first wheelset's vertical acceleration), so the run starts at rest."""
+        nbq = self.model.nb * K.NQ
+        iz = nbq + self.model.ws[0] * K.NQ + 1
+
+        def zacc(dz):
+            self.bodies[self.model.ws, 9] = dz
+            return self.derivative(np.zeros_like(self.state), 0.0)[0][iz]
+
+        x0, x1 = self.dz0, self.dz0 * 1.001
+        f0, f1 = zacc(x0), zacc(x1)
+        for _ in range(30):
+            if f1 == f0 or abs(f1) < 1e-10:
+                break
+            x0, x1, f0 = x1, x1 - f1 * (x1 - x0) / (f1 - f0), f1
+            f1 = zacc(x1)
+        self.dz0 = x1
+        self.bodies[self.model.ws, 9] = x1
+
+    def args(self):
+        m = self.model
+        return (self.bodies, m.ws, m.eli, m.elf, m.rof, m.bump, self.track.table, self.track.ds, self.wrt.ctab,
+                self.wrt.cwt, self.wrt.y0, self.wrt.dy, self.par, self.polach_par, KALKER_TABLE, m.floor)
+
+    def derivative(self, x=None, t=None, record: bool = False):
+        x = self.state if x is None else np.asarray(x, float)
+        rec = np.zeros(K.rec_size(self.model.nb, self.model.nw, self.model.floor.shape[0]) if record else 1)
+        dx, st = K.derivative(self.t if t is None else t, x, *self.args(), rec)
+        return (dx, st, rec) if record else (dx, st)
+
+    def distance_to_time(self, distance: float) -> float:
+        V0, a = self.par[K.P_V0], self.par[K.P_ACC]
+        if a == 0:
+            return distance / V0
+        disc = V0 * V0 + 2 * a * distance
+        if disc <= 0:  # decelerates to a stop first
+            return -V0 / a
+        return (-V0 + np.sqrt(disc)) / a
+
+    def run(self, distance: float | None = None, chunk_s: float = 1.0, stop=None, log=None) -> RunResult:
+        """Integrate over ``distance`` m (default: to the end of the track). ``stop(result_so_far)`` may
+        return a reason string to end the run early (checked after every chunk)."""
+        st_ = self.settings
+        dist = self.available if distance is None else float(distance)
+        if dist > self.available + 1e-6:
+            raise InputError(f"run distance {dist:.0f} m exceeds the {self.available:.0f} m the track allows")
+        T = self.distance_to_time(dist)
+        rec_every = max(1, int(round(1.0 / (st_.output_hz * st_.dt))))
+        n_total = int(np.floor(T / st_.dt))
+        nrec = K.rec_size(self.model.nb, self.model.nw, self.model.floor.shape[0])
+        rec = np.zeros((n_total // rec_every + 2, nrec))
+        chunk = max(rec_every, int(round(chunk_s / st_.dt)) // rec_every * rec_every)
+        done, j, status, reason = 0, 0, K.OK, "completed"
+        t0 = time.perf_counter()
+        while done < n_total:
+            n = min(chunk, n_total - done)
+            status, steps, made = K.integrate(self.state, self.t, n, st_.dt, rec_every, rec[j:], *self.args())
+            j += made
+            done += steps
+            self.t += steps * st_.dt
+            if status != K.OK:
+                break
+            if stop is not None:
+                why = stop(self._result(rec[:j], time.perf_counter() - t0, "ok", ""))
+                if why:
+                    reason = str(why)
+                    break
+            if log is not None:
+                log(self.t, self.s_start + self.par[K.P_V0] * self.t + 0.5 * self.par[K.P_ACC] * self.t**2)
+        wall = time.perf_counter() - t0
+        if status == K.DERAILED:
+            yr = rec[max(j - 1, 0), 3 + 3 * self.model.nb * K.NQ: 3 + 3 * self.model.nb * K.NQ + self.model.nw]
+            reason = (f"derailed at t = {self.t:.3f} s: a wheelset's lateral displacement relative to the rails "
+                      f"left the contact table (|y| > {self.y_max * 1e3:.1f} mm; last recorded "
+                      f"{np.round(yr * 1e3, 2).tolist()} mm)")
+        elif status == K.DIVERGED:
+            reason = f"diverged at t = {self.t:.3f} s: the state became non-finite (step {st_.dt:g} s too large?)"
+        elif status == K.TOO_SLOW:
+            reason = f"stopped at t = {self.t:.3f} s: speed fell below {st_.v_min} m/s"
+        return self._result(rec[:j], wall, STATUS[status], reason)
+
+    def _result(self, rec, wall, status, reason):
+        m = self.model
+        meta = dict(output_hz=1.0 / (max(1, int(round(1.0 / (self.settings.output_hz * self.settings.dt))))
+                                     * self.settings.dt),
+                    dt=self.settings.dt, creep_model=self.settings.creep_model, mu=self.settings.mu,
+                    speed0=float(self.par[K.P_V0]), accel=float(self.par[K.P_ACC]), s_start=self.s_start,
+                    static_approach=self.dz0, wheel_load=m.wheel_load, r_ref=self.wrt.r_ref,
+                    track=self.track.description, contact_damping=self.settings.contact_damping,
+                    body_x=m.bodies[:, 4].tolist(), wheelset_bodies=m.ws.tolist(), **{
+                        f"table_{k}": str(v) for k, v in self.wrt.meta.items()})
+        return RunResult(rec, m.nb, m.nw, m.floor.shape[0], m.names, m.floor_names, status, reason, wall, meta)
+
+
+# ----------------------------------------------------------------------------------------- files
+def write_run(res: RunResult, path: str | os.PathLike, attrs: dict | None = None) -> None:
+    """Write a run to HDF5: time, bodies, wheelsets, contact (n, wheelset, side, patch) and floor groups."""
+    with atomic_path(path) as tmp:
+        with h5py.File(tmp, "w", locking=H5_LOCKING) as f:
+            kw = dict(compression="lzf", shuffle=True)
+
+            def ds(g, name, data, units, dtype="f8"):
+                d = g.create_dataset(name, data=np.asarray(data, dtype=dtype), **kw)
+                d.attrs["units"] = units
+
+            g = f.create_group("time")
+            ds(g, "t", res.t, "s")
+            ds(g, "s", res.s, "m")
+            ds(g, "V", res.V, "m/s")
+            g = f.create_group("bodies")
+            g.attrs["names"] = res.body_names
+            g.attrs["coordinates"] = ["y", "z", "roll", "pitch", "yaw"]
+            for name, data, u in (("q", res.q, "m, m, rad, rad, rad"), ("qd", res.qd, "per s"),
+                                  ("qdd", res.qdd, "per s^2")):
+                ds(g, name, data, u, "f4")
+            g = f.create_group("wheelsets")
+            ds(g, "y_rel", res.y_rel, "m")
+            g.attrs["description"] = "lateral displacement relative to the rails (+ right), front to rear"
+            g = f.create_group("contact")
+            g.attrs["layout"] = "(sample, wheelset front to rear, side [right, left], patch slot [0, 1])"
+            g.attrs["convention"] = ("forces on the wheel in the contact plane (Fx, Fy, Mz); Q, Y the wheel's force "
+                                     "on the rail in the track frame (Q + down, Y + right); Tgamma = frictional "
+                                     "work per distance, frictional power = Tgamma * V")
+            for name, u in zip(CONTACT_FIELDS, CONTACT_UNITS):
+                ds(g, name, res.contact(name), u, "f4")
+            g = f.create_group("floor")
+            g.attrs["positions"] = res.floor_names
+            ds(g, "ay", res.floor_acc[:, :, 0], "m/s^2", "f4")
+            ds(g, "az", res.floor_acc[:, :, 1], "m/s^2", "f4")
+            for k, v in {**res.meta, **(attrs or {})}.items():
+                f.attrs[k] = v
+            f.attrs["status"] = res.status
+            f.attrs["reason"] = res.reason
+            f.attrs["wall_time_s"] = res.wall_time
+            f.attrs["real_time_factor"] = res.real_time_factor
+
+
+@dataclass
+class StoredRun:
+    """A run read back from HDF5: ``data[group/name]`` arrays and the file's attributes."""
+
+    data: dict
+    attrs: dict
+
+    def __getitem__(self, key):
+        return self.data[key]
+
+
+def read_run(path: str | os.PathLike, required=()) -> StoredRun:
+    """Read a track run; ``required`` channel names ('group/name') that are missing raise InputError."""
+    try:
+        with h5py.File(path, "r", locking=H5_LOCKING) as f:
+            data = {}
+            for gname, g in f.items():
+                for name, d in g.items():
+                    data[f"{gname}/{name}"] = d[()]
+                data.update({f"{gname}@{k}": v for k, v in g.attrs.items()})
+            attrs = dict(f.attrs)
+    except OSError as e:
+        raise InputError(f"track run '{path}': cannot be read ({e})") from e
+    missing = [r for r in required if r not in data]
+    if missing:
+        raise InputError(f"track run '{path}': missing channel(s) {', '.join(missing)}")
+    return StoredRun(data, attrs)

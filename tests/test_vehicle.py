@@ -1,0 +1,214 @@
+"""Physics checks of the rigid vehicle model (docs/model.md §15): static loads, rest, kinematic wavelength,
+balance speed and cant deficiency, eigenfrequencies, frictional power, step independence, bad input."""
+
+import numpy as np
+import pytest
+
+from wpfts.errors import InputError
+from wpfts.geometry.conicity import harmonic
+from wpfts.geometry.layout import track_geometry
+from wpfts.profiles import wheel_profile
+from wpfts.track.irregularities import synthesise
+from wpfts.track.layout import Segment, TrackLayout, design_layout
+from wpfts.vehicle import _kernel as K
+from wpfts.vehicle.model import single_wheelset, vehicle_model, wheel_rail_table
+from wpfts.vehicle.parameters import G_ACC, derived_quantities, load_vehicle
+from wpfts.vehicle.simulate import RunSettings, Simulation, read_run, track_arrays, write_run
+
+V200 = 200 / 3.6
+
+
+@pytest.fixture(scope="module")
+def geo60e2():
+    return track_geometry(wheel_profile("S1002", 1e-4), "60E2", "1:40")
+
+
+@pytest.fixture(scope="module")
+def wrt(geo60e2):
+    return wheel_rail_table(geo60e2)
+
+
+@pytest.fixture(scope="module")
+def model():
+    return vehicle_model()
+
+
+def _total_mass(m):
+    return float(m.bodies[:, 0].sum())
+
+
+def test_static_wheel_loads_equal_the_shared_weight(model, wrt):
+    sim = Simulation(model, wrt, track_arrays(None, None, 200.0), V200)
+    res = sim.run(50.0)
+    Q = res.contact("Q").sum(axis=-1)  # (n, wheelset, side)
+    expected = _total_mass(model) * G_ACC / 8
+    assert expected == pytest.approx(derived_quantities(load_vehicle())["static_wheel_load_N"], rel=1e-12)
+    assert np.max(np.abs(Q / expected - 1)) < 0.005  # every wheel, every sample: within 0.5 %
+
+
+def test_nothing_moves_on_ideal_straight_track(model, wrt):
+    sim = Simulation(model, wrt, track_arrays(None, None, 300.0), V200)
+    res = sim.run(150.0)
+    assert res.status == "ok"
+    assert np.max(np.abs(res.q[:, :, [0, 1, 4]])) < 1e-7  # m / rad: no lateral, vertical or yaw motion
+    assert np.max(np.abs(res.floor_acc)) < 1e-4
+
+
+def test_kinematic_wavelength_of_a_free_wheelset(geo60e2):
+    """Klingel: L = 2π √(r0 b0 / λ) with λ the equivalent conicity at the oscillation's amplitude."""
+    wrt = wheel_rail_table(track_geometry(wheel_profile("S1002", 1e-4), "60E1", "1:40"))
+    ws = single_wheelset()
+    sim = Simulation(ws, wrt, track_arrays(None, None, 400.0), 5.0)
+    sim.state[0] = 3e-3
+    res = sim.run(300.0)
+    y = res.y_rel[:, 0]
+    s = res.s
+    cross = np.flatnonzero((y[:-1] < 0) & (y[1:] >= 0))
+    sc = s[cross] - y[cross] * (s[cross + 1] - s[cross]) / (y[cross + 1] - y[cross])
+    L = np.mean(np.diff(sc))
+    amp = 0.5 * (y.max() - y.min())
+    lam = float(harmonic(wrt.y, _dr(wrt), [amp])[0])
+    b0 = 0.5 * (wrt.ctab[wrt.y.size // 2, 0, 0, K.CT_ARM] + wrt.ctab[wrt.y.size // 2, 1, 0, K.CT_ARM])
+    L_klingel = 2 * np.pi * np.sqrt(wrt.r_ref * b0 / lam)
+    assert len(sc) >= 3
+    assert L == pytest.approx(L_klingel, rel=0.05)
+
+
+def _dr(wrt):
+    return wrt.ctab[:, 0, 0, K.CT_R] - wrt.ctab[:, 1, 0, K.CT_R]
+
+
+def _curve_run(model, wrt, speed, radius=3000.0, cant_mm=100.0):
+    lay = design_layout([{"radius_m": radius, "transition_m": 300.0, "circular_m": 800.0,
+                          "superelevation_mm": cant_mm}], 200.0, directions=["right"])
+    sim = Simulation(model, wrt, track_arrays(lay, None), speed)
+    res = sim.run()
+    # steady circular part: every body inside the circle
+    x = np.array(model.bodies[:, 4])
+    start = 100.0 + 150.0 + 50.0 - x.min()
+    sel = (res.s > start) & (res.s < 100.0 + 150.0 + 800.0 - x.max() - 50.0)
+    return lay, res, sel
+
+
+def test_balance_speed_and_cant_deficiency(model, wrt):
+    R, h = 3000.0, 0.1
+    lay = design_layout([{"radius_m": R, "transition_m": 300.0, "circular_m": 800.0, "superelevation_mm": 100.0}],
+                        200.0)
+    Vb = lay.balance_speed(R, h)
+    M = _total_mass(model)
+    P0 = M * G_ACC / 4
+    for V in (Vb, Vb + 15.0):
+        _, res, sel = _curve_run(model, wrt, V, R, 100.0)
+        total = res.contact("Y")[sel].sum(axis=(1, 2, 3)).mean()  # all wheels, track lateral (+ right)
+        phi = np.arcsin(h / 1.5)
+        # a right-hand curve: the wheels push the rails outwards, towards −Y, by M·a_nc (cant deficiency)
+        expected = -M * (V * V / R * np.cos(phi) - G_ACC * np.sin(phi))
+        if V == Vb:
+            assert abs(total) < 0.01 * P0
+        else:
+            assert total == pytest.approx(expected, rel=0.03)
+            assert -expected > 0.05 * P0
+
+
+def _jacobian(sim, eps=1e-7):
+    x0 = np.zeros_like(sim.state)
+    n = x0.size
+    J = np.zeros((n, n))
+    for k in range(n):  # test set-up: one column per state
+        xp, xm = x0.copy(), x0.copy()
+        xp[k] += eps
+        xm[k] -= eps
+        J[:, k] = (sim.derivative(xp, 0.0)[0] - sim.derivative(xm, 0.0)[0]) / (2 * eps)
+    return J
+
+
+def _sway_2dof(p, series: bool = False):
+    """Car body on the secondary suspension (bogies fixed; with ``series`` the primary suspension in series
+    for the lateral and roll stiffness): lateral y and roll φ about the CG."""
+    mc, Ix = p["masses.carbody"], p["inertias.carbody"][0]
+    d1, d2 = p["geometry.primary_semi_spacing"], p["geometry.secondary_semi_spacing"]
+    h = p["geometry.carbody_cg_height"] - p["geometry.secondary_height"]
+    ky = 4 * p["secondary.ky"]
+    kr = 4 * p["secondary.kz"] * d2**2 + 2 * p["secondary.anti_roll"]
+    if series:
+        ky = 1 / (1 / ky + 1 / (8 * p["primary.ky"]))
+        kr = 1 / (1 / kr + 1 / (8 * p["primary.kz"] * d1**2))
+    kr -= mc * G_ACC * h
+    Kmat = np.array([[ky, ky * h], [ky * h, ky * h * h + kr]])
+    Mmat = np.diag([mc, Ix])
+    w2 = np.sort(np.linalg.eigvals(np.linalg.solve(Mmat, Kmat)).real)
+    return np.sqrt(w2) / (2 * np.pi)
+
+
+def test_carbody_eigenfrequencies_lie_in_the_suspension_ranges(model, wrt):
+    p = load_vehicle()
+    sim = Simulation(model, wrt, track_arrays(None, None, 200.0), V200)
+    J = _jacobian(sim)
+    lam, vec = np.linalg.eig(J)
+    nbq = model.nb * K.NQ
+    f = np.abs(lam.imag) / (2 * np.pi)
+    share = np.abs(vec[:nbq]) / np.maximum(np.abs(vec[:nbq]).sum(axis=0), 1e-300)
+    osc = (lam.imag > 0) & (f > 0.2) & (f < 5.0)
+
+    def mode(coord):
+        i = np.flatnonzero(osc)[np.argmax(share[coord, osc])]
+        return f[i]
+
+    mc = p["masses.carbody"]
+    f_sec = np.sqrt(4 * p["secondary.kz"] / mc) / (2 * np.pi)
+    f_series = derived_quantities(p)["carbody_bounce_Hz"]
+    assert 0.97 * f_series <= mode(1) <= 1.03 * f_sec  # bounce: secondary in series with primary … alone
+    (lower, upper), (lower_s, upper_s) = _sway_2dof(p), _sway_2dof(p, series=True)
+    # the full model adds the bogies' own roll and lateral freedom (mass and gravity on the primary level),
+    # which the series estimate leaves out: 15 % allowance below it
+    assert 0.85 * lower_s <= mode(0) <= 1.03 * lower  # lateral (lower sway)
+    assert 0.85 * upper_s <= mode(2) <= 1.03 * upper  # roll (upper sway)
+
+
+def test_frictional_power_never_negative_and_outputs_written(model, wrt, tmp_path):
+    lay = design_layout([{"radius_m": 2500.0, "transition_m": 200.0, "circular_m": 300.0,
+                          "superelevation_mm": 60.0}], 300.0)
+    irr = synthesise("tbt3352", lay.length, 0.25, (2.0, 200.0), seed=3)
+    sim = Simulation(model, wrt, track_arrays(lay, irr), V200)
+    res = sim.run()
+    assert res.status == "ok"
+    Tg = res.contact("Tgamma")
+    assert np.all(Tg >= -1e-9)
+    assert Tg.max() > 0
+    assert res.fs >= 500
+    write_run(res, tmp_path / "run.h5")
+    back = read_run(tmp_path / "run.h5", required=("contact/N", "floor/ay", "wheelsets/y_rel"))
+    assert back["contact/N"].shape == (res.t.size, 4, 2, 2)
+    assert back.attrs["status"] == "ok"
+    with pytest.raises(InputError, match="missing channel"):
+        read_run(tmp_path / "run.h5", required=("contact/nonexistent",))
+
+
+def test_results_independent_of_the_step(model, wrt):
+    lay = design_layout([{"radius_m": 2500.0, "transition_m": 200.0, "circular_m": 200.0,
+                          "superelevation_mm": 60.0}], 200.0)
+    irr = synthesise("tbt3352", lay.length, 0.25, (2.0, 200.0), seed=5)
+    out = []
+    for dt in (2.5e-4, 1.25e-4):
+        sim = Simulation(model, wrt, track_arrays(lay, irr), V200, settings=RunSettings(dt=dt))
+        res = sim.run()
+        Q = res.contact("Q")[:, 0].sum(-1)
+        out.append((np.std(res.y_rel[:, 0]), Q.max(), res.contact("Tgamma")[:, 0].sum(), np.std(res.floor_acc[:, 1, 0])))
+    a, b = np.array(out)
+    assert np.all(np.abs(a / b - 1) < 0.01)  # stated tolerance: 1 % on these run measures
+
+
+def test_derailment_and_bad_track_are_reported(wrt):
+    ws = single_wheelset()
+    sim = Simulation(ws, wrt, track_arrays(None, None, 100.0), 10.0)
+    sim.state[0] = 0.02
+    res = sim.run(50.0)
+    assert res.status == "derailed" and "contact table" in res.reason
+    open_layout = TrackLayout((Segment("curve", 0.0, 100.0, 1e-3, 1e-3, 0.0, 0.0),))
+    with pytest.raises(InputError, match="does not close"):
+        track_arrays(open_layout)
+    short = synthesise("tbt3352", 50.0, 0.25, (2.0, 20.0), seed=1)
+    with pytest.raises(InputError, match="irregularities cover"):
+        track_arrays(None, short, 200.0)
+    with pytest.raises(InputError, match="dt_s"):
+        Simulation(ws, wrt, track_arrays(None, None, 100.0), 10.0, settings=RunSettings(dt=0.01))
