@@ -9,6 +9,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import h5py
 import pandas as pd
 import pytest
 import yaml
@@ -97,6 +98,11 @@ def test_run_outputs(test_run):
                  "track"):
         assert (wd / "logs" / "test" / f"{rule}.log").is_file()
         assert (wd / "benchmarks" / "test" / f"{rule}.tsv").is_file()
+    for pid in ("baseline", "s0"):
+        assert (wd / "results" / "test" / "runs" / f"{pid}.png").is_file()
+        with h5py.File(wd / "results" / "test" / "runs" / f"{pid}.h5", "r") as f:
+            assert f.attrs["status"] == "ok"
+            assert f["contact/Q"].shape[1:] == (4, 2, 2)
 
 
 def test_second_dry_run_has_nothing_to_do(test_run):
@@ -108,13 +114,14 @@ def test_rail_change_reruns_geometry_only(test_run):
     wd, _ = test_run
     cfg = write_config(wd, **{"rail.cant": "1:20"})
     jobs = planned(wd, cfg)
-    assert jobs.get("contact_table") == 5 and "profile" not in jobs and "design" not in jobs
+    assert jobs.get("contact_table") == 5 and jobs.get("track_run") == 5
+    assert "profile" not in jobs and "design" not in jobs and "track" not in jobs
 
 
-def test_track_change_reruns_track_only(test_run):
+def test_track_change_reruns_track_and_runs_only(test_run):
     wd, _ = test_run
     cfg = write_config(wd, **{"seeds.irregularities": 8})
-    assert planned(wd, cfg) == {"track": 1, "all": 1}
+    assert planned(wd, cfg) == {"track": 1, "track_run": 5, "all": 1}
 
 
 def test_weight_change_reruns_nothing(test_run):
