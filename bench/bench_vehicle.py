@@ -9,20 +9,19 @@ from pathlib import Path
 
 import yaml
 
+from wpfts.geometry.layout import track_params
 from wpfts.profiles import wheel_profile
-from wpfts.track.irregularities import synthesise
+from wpfts.track.irregularities import configured_irregularities
 from wpfts.track.layout import design_layout
 from wpfts.vehicle.run import prepare_track_run
 
 
 def main(repeat: int = 3):
     cfg = yaml.safe_load((Path(__file__).parents[1] / "config" / "config.yaml").read_text())
-    tc, ic = cfg["track"], cfg["track"]["irregularities"]
+    tc = cfg["track"]
     lay = design_layout(tc["curves"], tc["straight_m"], tc["transitions"], tc["directions"])
-    irr = synthesise(ic["spectrum"], lay.length, ic["step_m"], tuple(ic["wavelengths_m"]), cfg["seeds"]["irregularities"])
-    track = {"rail": cfg["rail"]["profile"], "cant": cfg["rail"]["cant"], "gauge_mm": cfg["rail"]["gauge_mm"],
-             "gauge_depth_mm": cfg["rail"]["gauge_depth_mm"], "flange_back_mm": cfg["wheelset"]["flange_back_mm"],
-             "r0_mm": cfg["wheelset"]["r0_mm"]}
+    irr, _ = configured_irregularities(tc["irregularities"], lay.length, cfg["seeds"]["irregularities"])
+    track = track_params(cfg)
     wheel = wheel_profile("S1002", 1e-4)
     t0 = time.perf_counter()
     prepare_track_run(wheel, track, tc, irr, cfg["contact"], cfg["vehicle"], cfg["geometry"]).run(2.0)  # compile

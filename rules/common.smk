@@ -5,6 +5,7 @@ from pathlib import Path
 from snakemake.exceptions import WorkflowError
 
 from wpfts.errors import InputError
+from wpfts.geometry.layout import track_params
 from wpfts.optimise.design import check_bounds, latin_hypercube_design, read_design
 from wpfts.profiles import wheel_profile
 from wpfts.profiles.formats import READERS
@@ -43,14 +44,7 @@ SIDS = [int(s) for s in DESIGN.index]
 PIDS = ["baseline"] + [f"s{s}" for s in SIDS]
 
 # the wheelset on the track, as every geometry-based rule sees it (mm, as in config)
-TRACK_PARAMS = {
-    "rail": config["rail"]["profile"],
-    "cant": config["rail"]["cant"],
-    "gauge_mm": config["rail"]["gauge_mm"],
-    "gauge_depth_mm": config["rail"]["gauge_depth_mm"],
-    "flange_back_mm": config["wheelset"]["flange_back_mm"],
-    "r0_mm": config["wheelset"]["r0_mm"],
-}
+TRACK_PARAMS = track_params(config)
 
 
 def design_value(key):

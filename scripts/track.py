@@ -8,7 +8,7 @@ from _helpers import run
 from wpfts.files import H5_LOCKING, atomic_path
 from wpfts.report.track import plot_irregularities, plot_layout
 from wpfts.tables import write_csv_table
-from wpfts.track.irregularities import read_irregularities, synthesise
+from wpfts.track.irregularities import configured_irregularities
 from wpfts.track.layout import design_layout
 
 
@@ -20,15 +20,9 @@ def main(snakemake, log):
     write_csv_table(pd.DataFrame({"s_m": s, "curvature_1pm": k, "cant_mm": h * 1e3}), snakemake.output.layout,
                     header=f"design layout knots ({p.transitions} transitions): curvature + left, cant outer rail up; "
                            "linear between knots")
-    if snakemake.input.irregularities:
-        irr = read_irregularities(snakemake.input.irregularities)
-        if irr.s[-1] < layout.length:
-            raise ValueError(f"irregularity file '{snakemake.input.irregularities}' covers {irr.s[-1]:.0f} m, "
-                             f"the track is {layout.length:.0f} m long")
-        spec = None
-    else:
-        irr = synthesise(p.spectrum, layout.length, p.step_m, tuple(p.wavelengths_m), p.seed)
-        spec = p.spectrum
+    irr_cfg = {"file": snakemake.input.irregularities or None, "spectrum": p.spectrum, "step_m": p.step_m,
+               "wavelengths_m": p.wavelengths_m}
+    irr, spec = configured_irregularities(irr_cfg, layout.length, p.seed)
     with atomic_path(snakemake.output.irregularities) as tmp:
         with h5py.File(tmp, "w", locking=H5_LOCKING) as f:
             g = f.create_group("irregularities")

@@ -178,8 +178,9 @@ def _cmd_simulate(args) -> int:
 
     import yaml
 
+    from wpfts.geometry.layout import track_params
     from wpfts.profiles import wheel_profile
-    from wpfts.track.irregularities import read_irregularities, synthesise
+    from wpfts.track.irregularities import configured_irregularities
     from wpfts.track.layout import design_layout
     from wpfts.vehicle.run import prepare_track_run
     from wpfts.vehicle.simulate import write_run
@@ -195,22 +196,15 @@ def _cmd_simulate(args) -> int:
     if args.length_km is not None and not args.length_km > 0:
         raise InputError(f"--length-km {args.length_km}: must be > 0")
     wheel = wheel_profile(args.wheel, cfg.get("baseline", {}).get("step_mm", 0.1) * 1e-3)
-    rail, ws = cfg.get("rail", {}), cfg.get("wheelset", {})
-    track_params = {"rail": args.rail, "cant": rail.get("cant", "1:40"), "gauge_mm": rail.get("gauge_mm", 1435.0),
-                    "gauge_depth_mm": rail.get("gauge_depth_mm", 14.0),
-                    "flange_back_mm": ws.get("flange_back_mm", 1360.0), "r0_mm": ws.get("r0_mm", 460.0)}
     tc = cfg["track"]
-    ic = tc.get("irregularities", {})
     layout = design_layout(tc["curves"], tc["straight_m"], tc.get("transitions", "shared"), tc.get("directions"))
-    if ic.get("file"):
-        irr = read_irregularities(ic["file"])
-    else:
-        irr = synthesise(ic.get("spectrum", "tbt3352"), layout.length, ic.get("step_m", 0.25),
-                         tuple(ic.get("wavelengths_m", (2.0, 200.0))), cfg.get("seeds", {}).get("irregularities", 0))
+    irr, _ = configured_irregularities(tc.get("irregularities", {}), layout.length,
+                                       cfg.get("seeds", {}).get("irregularities", 0))
     vehicle = dict(cfg.get("vehicle", {}))
     if args.length_km is not None:
         vehicle["length_km"] = args.length_km
-    sim = prepare_track_run(wheel, track_params, tc, irr, cfg.get("contact", {}), vehicle, cfg.get("geometry"))
+    sim = prepare_track_run(wheel, {**track_params(cfg), "rail": args.rail}, tc, irr, cfg.get("contact", {}),
+                            vehicle, cfg.get("geometry"))
     res = sim.run()
     write_run(res, out, attrs={"profile": wheel.name, "rail": args.rail})
     print(f"{wheel.name} on {args.rail}: {res.status} ({res.reason}); {res.t[-1]:.1f} s simulated over "

@@ -30,3 +30,12 @@ def track_geometry(wheel: Profile, rail: str, cant="1:40", gauge_mm: float = 143
     placed = place_rail(rail_profile(rail), cant, gauge_mm * 1e-3, gauge_depth_mm * 1e-3)
     ws = Wheelset(wheel, wheel_left or wheel, flange_back_mm * 1e-3, r0_mm * 1e-3, r0_mm * 1e-3)
     return TrackGeometry(ws, placed, placed)
+
+
+def track_params(config: dict) -> dict:
+    """The keyword arguments of :func:`track_geometry` from a workflow config (its ``rail`` and ``wheelset``
+    sections, mm) — what the workflow's geometry rules, the vehicle runs and the CLI all use."""
+    rail, ws = config.get("rail", {}), config.get("wheelset", {})
+    return {"rail": rail.get("profile", "60E2"), "cant": rail.get("cant", "1:40"),
+            "gauge_mm": rail.get("gauge_mm", 1435.0), "gauge_depth_mm": rail.get("gauge_depth_mm", 14.0),
+            "flange_back_mm": ws.get("flange_back_mm", 1360.0), "r0_mm": ws.get("r0_mm", 460.0)}

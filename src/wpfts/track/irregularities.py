@@ -199,3 +199,18 @@ def read_irregularities_h5(path: str | os.PathLike) -> Irregularities:
                                   str(g.attrs.get("source", Path(path).name)))
     except (OSError, KeyError) as e:
         raise InputError(f"irregularity file '{path}': cannot be read as the track rule's HDF5 ({e})") from e
+
+
+def configured_irregularities(irr_cfg: dict, length: float, seed: int) -> tuple[Irregularities, str | None]:
+    """The irregularities of a config's ``track.irregularities`` section over ``length`` m: the measured
+    file if one is named (it must cover the track), else synthesised from the spectrum with ``seed``.
+    Returns them and the spectrum's name (None for a file)."""
+    if irr_cfg.get("file"):
+        irr = read_irregularities(irr_cfg["file"])
+        if irr.s[-1] < length:
+            raise InputError(f"irregularity file '{irr_cfg['file']}' covers {irr.s[-1]:.0f} m, the track is "
+                             f"{length:.0f} m long")
+        return irr, None
+    spec = irr_cfg.get("spectrum", "tbt3352")
+    return synthesise(spec, length, irr_cfg.get("step_m", 0.25), tuple(irr_cfg.get("wavelengths_m", (2.0, 200.0))),
+                      seed), spec

@@ -16,13 +16,13 @@ approach of the wheelset on the rails (m; the wheelset's z is measured from its 
 stiffness (3), damping (3), preload on the child (3, parent frame).
 ``rof[nr, 6]``: parent, child, roll stiffness, yaw stiffness, roll damping, yaw damping.
 ``bump[nb, 2]``: bump-stop table (deflection, force), symmetric in lateral deflection.
-``trk[n, 9]``: track on a uniform grid of step ``trk_ds`` from s = 0: curvature (1/m, + to the right), cant
+``trk[n, 7]``: track on a uniform grid of step ``trk_ds`` from s = 0: curvature (1/m, + to the right), cant
 angle (rad, + lowers the right rail), heading θ, centreline lateral position Yc (fixed frame, small angle),
-d(cant angle)/ds, d(curvature)/ds, alignment (m, + right), vertical irregularity (m, + down), cross-level
-angle (rad, + right rail lower).
+alignment (m, + right), vertical irregularity (m, + down), cross-level angle (rad, + right rail lower);
+derivatives along s are the slopes of the linear look-up.
 ``ctab[ny, 2, 2, NCT]``: wheel–rail table per lateral displacement (uniform from ``ct_y0`` step ``ct_dy``),
-side (0 right, 1 left), patch slot; columns CT_*. ``cwt[ny, 2]``: rigid axle height (relative to y = 0,
-+ down) and roll.
+side (0 right, 1 left), patch slot; columns CT_* (CT_GAP: the patch's rigid height, + down, relative to
+the centred wheelset's; the table is at zero roll relative to the rails).
 ``par``: scalar parameters, indices P_*.
 """
 
@@ -71,7 +71,7 @@ def rec_size(nb, nw, nf):
 
 
 @njit(cache=True)
-def rhs(t, x, dx, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, cwt, ct_y0, ct_dy, par, polach_par,
+def rhs(t, x, dx, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, ct_y0, ct_dy, par, polach_par,
         ktab, floor, work, rec, record):
     """Time derivative of the state x (positions then velocities, NQ per body) into dx. Returns a status
     code; with ``record`` the output quantities of this state are written into ``rec`` (1-D)."""
@@ -213,9 +213,9 @@ def rhs(t, x, dx, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, cwt, ct_y0
         b = ws[k]
         ib = b * NQ
         sb = s + bodies[b, 4]
-        yi, dyi = _lookup(trk, trk_ds, sb, 6)
-        zi, dzi = _lookup(trk, trk_ds, sb, 7)
-        ri, dri = _lookup(trk, trk_ds, sb, 8)
+        yi, dyi = _lookup(trk, trk_ds, sb, 4)
+        zi, dzi = _lookup(trk, trk_ds, sb, 5)
+        ri, dri = _lookup(trk, trk_ds, sb, 6)
         kap = work[6 * b]
         y, z, ph, ps = x[ib], x[ib + 1], x[ib + 2], x[ib + 4]
         yd, zd, phd, psd = x[nbq + ib], x[nbq + ib + 1], x[nbq + ib + 2], x[nbq + ib + 4]
@@ -229,15 +229,11 @@ def rhs(t, x, dx, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, cwt, ct_y0
         if i < 0 or i > ny - 2:
             return DERAILED
         tt = u - i
-        z0 = cwt[i, 0] + tt * (cwt[i + 1, 0] - cwt[i, 0])
-        z0s = (cwt[i + 1, 0] - cwt[i, 0]) / ct_dy
-        p0 = cwt[i, 1] + tt * (cwt[i + 1, 1] - cwt[i, 1])
-        p0s = (cwt[i + 1, 1] - cwt[i, 1]) / ct_dy
         yreld = yd - V * dyi
-        Dz = z + bodies[b, 9] - z0 - zi
-        Dzd = zd - V * dzi - z0s * yreld
-        Dp = ph - p0 - ri
-        Dpd = phd - V * dri - p0s * yreld
+        Dz = z + bodies[b, 9] - zi  # wheelset height and roll relative to the rails
+        Dzd = zd - V * dzi
+        Dp = ph - ri
+        Dpd = phd - V * dri
         r0 = bodies[b, 8]
         Om = V / r0
         psit = psd + V * kap
@@ -349,7 +345,7 @@ def rhs(t, x, dx, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, cwt, ct_y0
 
 
 @njit(cache=True)
-def integrate(x, t0, n_steps, dt, rec_every, rec, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, cwt, ct_y0,
+def integrate(x, t0, n_steps, dt, rec_every, rec, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, ct_y0,
               ct_dy, par, polach_par, ktab, floor):
     """Classical RK4 with fixed step dt from time t0 for n_steps steps; the state of every ``rec_every``-th
     step (starting with the first) is recorded into rec[j]. Returns (status, steps done, records made)."""
@@ -366,25 +362,25 @@ def integrate(x, t0, n_steps, dt, rec_every, rec, bodies, ws, eli, elf, rof, bum
     for step in range(n_steps):
         t = t0 + step * dt
         if step % rec_every == 0:
-            st = rhs(t, x, k1, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, cwt, ct_y0, ct_dy, par, polach_par,
+            st = rhs(t, x, k1, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, ct_y0, ct_dy, par, polach_par,
                      ktab, floor, work, rec[j], True)
             j += 1
         else:
-            st = rhs(t, x, k1, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, cwt, ct_y0, ct_dy, par, polach_par,
+            st = rhs(t, x, k1, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, ct_y0, ct_dy, par, polach_par,
                      ktab, floor, work, dummy, False)
         if st != OK:
             return st, step, j
         for q in range(n):
             xt[q] = x[q] + 0.5 * dt * k1[q]
-        st = rhs(t + 0.5 * dt, xt, k2, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, cwt, ct_y0, ct_dy, par,
+        st = rhs(t + 0.5 * dt, xt, k2, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, ct_y0, ct_dy, par,
                  polach_par, ktab, floor, work, dummy, False)
         for q in range(n):
             xt[q] = x[q] + 0.5 * dt * k2[q]
-        st2 = rhs(t + 0.5 * dt, xt, k3, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, cwt, ct_y0, ct_dy, par,
+        st2 = rhs(t + 0.5 * dt, xt, k3, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, ct_y0, ct_dy, par,
                   polach_par, ktab, floor, work, dummy, False)
         for q in range(n):
             xt[q] = x[q] + dt * k3[q]
-        st3 = rhs(t + dt, xt, k4, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, cwt, ct_y0, ct_dy, par,
+        st3 = rhs(t + dt, xt, k4, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, ct_y0, ct_dy, par,
                   polach_par, ktab, floor, work, dummy, False)
         if st != OK or st2 != OK or st3 != OK:
             return max(st, max(st2, st3)), step, j
@@ -399,11 +395,11 @@ def integrate(x, t0, n_steps, dt, rec_every, rec, bodies, ws, eli, elf, rof, bum
 
 
 @njit(cache=True)
-def derivative(t, x, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, cwt, ct_y0, ct_dy, par, polach_par, ktab,
+def derivative(t, x, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, ct_y0, ct_dy, par, polach_par, ktab,
                floor, rec):
     """One evaluation of the equations of motion (for linearisation and tests); returns (dx, status)."""
     dx = np.zeros(x.size)
     work = np.empty(6 * bodies.shape[0] + NQ * bodies.shape[0])
-    st = rhs(t, x, dx, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, cwt, ct_y0, ct_dy, par, polach_par, ktab,
+    st = rhs(t, x, dx, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, ct_y0, ct_dy, par, polach_par, ktab,
              floor, work, rec, rec.size > 1)
     return dx, st

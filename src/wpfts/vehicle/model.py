@@ -121,12 +121,11 @@ def single_wheelset(mass: float = 1813.0, inertia=(1120.0, 112.0, 1120.0), load_
 # ------------------------------------------------------------------------ wheel–rail look-up table
 @dataclass
 class WheelRailTable:
-    """Elastic-contact look-up table (see :mod:`wpfts.vehicle._kernel`): ``ctab[ny, side, slot, NCT]``,
-    ``cwt[ny, 2]`` (axle height relative to the centred position, roll), uniform y from ``y0`` step ``dy``."""
+    """Elastic-contact look-up table (see :mod:`wpfts.vehicle._kernel`): ``ctab[ny, side, slot, NCT]`` on
+    the uniform lateral grid ``y`` (wheelset relative to the rails)."""
 
     y: np.ndarray
     ctab: np.ndarray
-    cwt: np.ndarray
     r_ref: float  # mean rolling radius of the centred wheelset, m
     meta: dict
 
@@ -137,16 +136,6 @@ class WheelRailTable:
     @property
     def dy(self) -> float:
         return float(self.y[1] - self.y[0])
-
-
-def _hertz_columns(kw_long, kw_lat, kr_lat, E, nu):
-    A = 0.5 * kw_long
-    B = np.maximum(0.5 * (kw_lat + kr_lat), B_MIN)
-    out = np.empty((A.size, 3))
-    for k in range(A.size):  # table set-up, a few hundred rows
-        a1, b1, _, d1 = hertz_kernel(A[k], B[k], 1.0, E, nu, THETA, M_MAJOR, N_MINOR, K_E)
-        out[k] = d1**-1.5, a1, b1
-    return out
 
 
 def wheel_rail_table(geometry: TrackGeometry, y=None, E: float = 2.1e11, nu: float = 0.28,
@@ -182,14 +171,14 @@ def wheel_rail_table(geometry: TrackGeometry, y=None, E: float = 2.1e11, nu: flo
                 if not np.isfinite(s_i):
                     continue
                 f = (s_i - st.s[0]) / STATION
-                sc, Yc, tg, w, lo, hi, g0 = GK.interpenetration_region(
+                sc, Yc, tg, w, lo, hi, height = GK.interpenetration_region(
                     st.s, st.z, st.dz, sgn, ws.b, r0, y[i], 0.0, 0.0, side == "left",
                     rail.Y0, rail.dY, rail.Z, COARSE, f, depth)
                 if suf == "2" and regions and (regions[0][4] <= s_i <= regions[0][5]
                                                or lo <= regions[0][0] <= hi):
                     continue  # the second minimum lies inside the first region (or overlaps it): one patch
-                regions.append((sc, Yc, tg, w, lo, hi, g0))
-            for k, (sc, Yc, tg, w, lo, hi, gap) in enumerate(regions):
+                regions.append((sc, Yc, tg, w, lo, hi, height))
+            for k, (sc, Yc, tg, w, lo, hi, height) in enumerate(regions):
                 zc = float(np.interp(sc, st.s, st.z))
                 r = r0 + zc
                 gam = np.arctan(tg)
@@ -198,96 +187,73 @@ def wheel_rail_table(geometry: TrackGeometry, y=None, E: float = 2.1e11, nu: flo
                 a1, b1, _, dd = hertz_kernel(A, B, 1.0, E, nu, THETA, M_MAJOR, N_MINOR, K_E)
                 c = cand[k][i]
                 c[K.CT_PRESENT] = 1.0
-                c[K.CT_GAP] = gap  # rigid height of this patch (made relative below)
+                c[K.CT_GAP] = height  # rigid height of this patch (made relative below)
                 c[K.CT_ARM] = sgn * Yc
                 c[K.CT_R] = r
                 c[K.CT_COS], c[K.CT_SIN] = np.cos(gam), np.sin(gam)
                 c[K.CT_KH], c[K.CT_A1], c[K.CT_B1] = dd**-1.5, a1, b1
                 c[K.CT_S] = sc
         # slots by continuity from the centred position outwards (matching on the position on the wheel)
-        ctab[i0, side_i, 0] = cand[0][i0]
-        ctab[i0, side_i, 1] = cand[1][i0]
+        ctab[i0, side_i] = cand[0][i0], cand[1][i0]
         for direction in (1, -1):
-            prev = i0
             for i in range(i0 + direction, ny if direction > 0 else -1, direction):  # table set-up only
                 c0, c1 = cand[0][i], cand[1][i]
-                p0, p1 = ctab[prev, side_i, 0], ctab[prev, side_i, 1]
-
-                def dist(c, pslot):
-                    if c[K.CT_PRESENT] < 0.5 or pslot[K.CT_PRESENT] < 0.5:
-                        return 1.0  # m: no match
-                    return abs(c[K.CT_S] - pslot[K.CT_S])
-
-                keep = dist(c0, p0) + dist(c1, p1) <= dist(c0, p1) + dist(c1, p0)
+                p0, p1 = ctab[i - direction, side_i]
                 if p0[K.CT_PRESENT] < 0.5 and p1[K.CT_PRESENT] < 0.5:
                     keep = True
                 elif c1[K.CT_PRESENT] < 0.5:  # one patch: it goes where it continues a patch best
-                    keep = dist(c0, p0) <= dist(c0, p1)
-                ctab[i, side_i, 0], ctab[i, side_i, 1] = (c0, c1) if keep else (c1, c0)
-                prev = i
+                    keep = _slot_distance(c0, p0) <= _slot_distance(c0, p1)
+                else:
+                    keep = (_slot_distance(c0, p0) + _slot_distance(c1, p1)
+                            <= _slot_distance(c0, p1) + _slot_distance(c1, p0))
+                ctab[i, side_i] = (c0, c1) if keep else (c1, c0)
     _extend_patches(ctab, i0)
     # patch heights relative to the centred wheelset's contact height (mean of both wheels)
     z_ref = 0.5 * (ctab[i0, 0, 0, K.CT_GAP] + ctab[i0, 1, 0, K.CT_GAP])
     ctab[..., K.CT_GAP] = np.where(ctab[..., K.CT_PRESENT] > 0.5, ctab[..., K.CT_GAP] - z_ref, 0.0)
-    cwt = np.zeros((ny, 2))  # penetrations are measured from the patch heights directly (zero-roll table)
     r_ref = 0.5 * (ctab[i0, 0, 0, K.CT_R] + ctab[i0, 1, 0, K.CT_R])
     meta = dict(table.meta)
     meta["reference_approach_m"] = depth
-    return WheelRailTable(y, ctab, cwt, float(r_ref), meta)
+    return WheelRailTable(y, ctab, float(r_ref), meta)
+
+
+def _slot_distance(c, slot) -> float:
+    """How far (m, on the wheel) patch c lies from the patch of a slot; 1 m when either is absent."""
+    if c[K.CT_PRESENT] < 0.5 or slot[K.CT_PRESENT] < 0.5:
+        return 1.0
+    return abs(c[K.CT_S] - slot[K.CT_S])
 
 
 def _extend_patches(ctab, i0, margin: float = 5e-4):
     """Where a patch slot appears (or vanishes) from one row to the next, extend it into the rows where it
-    is absent with its geometry frozen and its height extrapolated along its own slope, until it lies
-    ``margin`` above the other patch: a flange that the rigid search finds only once it is the lowest
-    point then approaches its rail continuously instead of appearing already pressed in."""
+    is absent with its geometry frozen and its height extrapolated along its own slope (rising: the patch
+    moves away from its rail), until it lies ``margin`` above the other patch: a flange that the rigid
+    search finds only once it is the lowest point then approaches its rail continuously instead of
+    appearing already pressed in. Ends nearer the centred row are extended first."""
     ny = ctab.shape[0]
+    present = ctab[..., K.CT_PRESENT] > 0.5
     for side in range(2):
         for slot in range(2):
-            other = 1 - slot
-            for direction in (1, -1):
-                i = i0
-                while 0 <= i + direction < ny:
-                    j = i + direction
-                    here, there = ctab[i, side, slot], ctab[j, side, slot]
-                    if here[K.CT_PRESENT] < 0.5 and there[K.CT_PRESENT] > 0.5:
-                        # appears at j: fill back towards the centre
-                        k2 = j + direction
-                        if 0 <= k2 < ny and ctab[k2, side, slot, K.CT_PRESENT] > 0.5:
-                            slope = ctab[k2, side, slot, K.CT_GAP] - there[K.CT_GAP]
-                        else:
-                            slope = 0.0
-                        k = i
-                        steps = 1
-                        while 0 <= k < ny and ctab[k, side, slot, K.CT_PRESENT] < 0.5:
-                            h = there[K.CT_GAP] - slope * steps
-                            ref = ctab[k, side, other]
-                            if ref[K.CT_PRESENT] < 0.5 or h > ref[K.CT_GAP] + margin or slope >= 0.0:
-                                break
-                            ctab[k, side, slot] = there
-                            ctab[k, side, slot, K.CT_GAP] = h
-                            k -= direction
-                            steps += 1
-                    elif here[K.CT_PRESENT] > 0.5 and there[K.CT_PRESENT] < 0.5:
-                        # vanishes at j: fill forward away from the centre
-                        k0 = i - direction
-                        if 0 <= k0 < ny and ctab[k0, side, slot, K.CT_PRESENT] > 0.5:
-                            slope = here[K.CT_GAP] - ctab[k0, side, slot, K.CT_GAP]
-                        else:
-                            slope = 0.0
-                        k = j
-                        steps = 1
-                        while 0 <= k < ny and ctab[k, side, slot, K.CT_PRESENT] < 0.5:
-                            h = here[K.CT_GAP] + slope * steps
-                            ref = ctab[k, side, other]
-                            if ref[K.CT_PRESENT] < 0.5 or h > ref[K.CT_GAP] + margin or slope <= 0.0:
-                                break
-                            ctab[k, side, slot] = here
-                            ctab[k, side, slot, K.CT_GAP] = h
-                            k += direction
-                            steps += 1
-                        i = k - direction if k != j else i
-                    i += direction
+            edges = []  # (distance from the centre, last present row, direction into the absent rows)
+            for i in range(ny - 1):
+                if present[i, side, slot] != present[i + 1, side, slot]:
+                    start, step = (i + 1, -1) if present[i + 1, side, slot] else (i, 1)
+                    edges.append((abs(i - i0), start, step))
+            for _, start, step in sorted(edges):
+                behind = start - step
+                if not (0 <= behind < ny and ctab[behind, side, slot, K.CT_PRESENT] > 0.5):
+                    continue
+                h0 = ctab[start, side, slot, K.CT_GAP]
+                slope = h0 - ctab[behind, side, slot, K.CT_GAP]
+                k = start + step
+                while slope > 0.0 and 0 <= k < ny and ctab[k, side, slot, K.CT_PRESENT] < 0.5:
+                    h = h0 + slope * abs(k - start)
+                    ref = ctab[k, side, 1 - slot]
+                    if ref[K.CT_PRESENT] < 0.5 or h > ref[K.CT_GAP] + margin:
+                        break
+                    ctab[k, side, slot] = ctab[start, side, slot]
+                    ctab[k, side, slot, K.CT_GAP] = h
+                    k += step
 
 
 def static_penetration(wrt: WheelRailTable, wheel_load: float) -> float:

@@ -10,7 +10,7 @@ from wpfts.track.irregularities import Irregularities
 from wpfts.track.layout import design_layout
 from wpfts.vehicle.model import vehicle_model, wheel_rail_table
 from wpfts.vehicle.parameters import DEFAULT_FILE, load_vehicle
-from wpfts.vehicle.simulate import RunResult, RunSettings, Simulation, track_arrays
+from wpfts.vehicle.simulate import RunSettings, Simulation, track_arrays
 
 
 def settings_from_config(contact: dict, vehicle: dict) -> RunSettings:
@@ -41,7 +41,3 @@ def prepare_track_run(wheel: Profile, track_params: dict, track_cfg: dict, irreg
     return Simulation(model, wrt, track, vehicle.get("speed_kmh", 200.0) / 3.6, settings=settings_from_config(
         contact, vehicle))
 
-
-def track_run(*args, log=None, **kw) -> RunResult:
-    """Prepare and run to the end of the track (see :func:`prepare_track_run`)."""
-    return prepare_track_run(*args, **kw).run(log=log)

@@ -67,7 +67,7 @@ def track_arrays(layout: TrackLayout | None = None, irregularities: Irregulariti
         L = float(length)
     n = int(np.ceil(L / ds)) + 2
     s = np.arange(n) * ds
-    tab = np.zeros((n, 9))
+    tab = np.zeros((n, 7))
     if layout is not None:
         sc = np.minimum(s, layout.length)
         k, _ = layout.at(sc)
@@ -85,9 +85,9 @@ def track_arrays(layout: TrackLayout | None = None, irregularities: Irregulariti
         u = np.clip((s - ramp_start_m) / max(ramp_m, 1e-9), 0.0, 1.0)
         ramp = 0.5 * (1 - np.cos(np.pi * u))
         sc = np.minimum(s, irr.s[-1])
-        tab[:, 6] = ramp * CubicSpline(irr.s, c["alignment"])(sc)
-        tab[:, 7] = ramp * CubicSpline(irr.s, c["vertical"])(sc)
-        tab[:, 8] = ramp * CubicSpline(irr.s, c["cross_level"])(sc) / (2 * B_HALF)
+        tab[:, 4] = ramp * CubicSpline(irr.s, c["alignment"])(sc)
+        tab[:, 5] = ramp * CubicSpline(irr.s, c["vertical"])(sc)
+        tab[:, 6] = ramp * CubicSpline(irr.s, c["cross_level"])(sc) / (2 * B_HALF)
         desc += f", irregularities: {irr.source} (gauge variation not used)"
     return TrackInput(tab, ds, L, desc)
 
@@ -236,6 +236,7 @@ class Simulation:
         self.t = 0.0
         self.y_max = min(self.settings.y_max, abs(wrt.y[0]) - wrt.dy, wrt.y[-1] - wrt.dy)
         self.par[K.P_YMAX] = self.y_max
+        self.rec_every = max(1, int(round(1.0 / (self.settings.output_hz * self.settings.dt))))
         self._settle()
 
     def _settle(self):
@@ -261,7 +262,7 @@ class Simulation:
     def args(self):
         m = self.model
         return (self.bodies, m.ws, m.eli, m.elf, m.rof, m.bump, self.track.table, self.track.ds, self.wrt.ctab,
-                self.wrt.cwt, self.wrt.y0, self.wrt.dy, self.par, self.polach_par, KALKER_TABLE, m.floor)
+                self.wrt.y0, self.wrt.dy, self.par, self.polach_par, KALKER_TABLE, m.floor)
 
     def derivative(self, x=None, t=None, record: bool = False):
         x = self.state if x is None else np.asarray(x, float)
@@ -286,7 +287,7 @@ class Simulation:
         if dist > self.available + 1e-6:
             raise InputError(f"run distance {dist:.0f} m exceeds the {self.available:.0f} m the track allows")
         T = self.distance_to_time(dist)
-        rec_every = max(1, int(round(1.0 / (st_.output_hz * st_.dt))))
+        rec_every = self.rec_every
         n_total = int(np.floor(T / st_.dt))
         nrec = K.rec_size(self.model.nb, self.model.nw, self.model.floor.shape[0])
         rec = np.zeros((n_total // rec_every + 2, nrec))
@@ -322,8 +323,7 @@ class Simulation:
 
     def _result(self, rec, wall, status, reason):
         m = self.model
-        meta = dict(output_hz=1.0 / (max(1, int(round(1.0 / (self.settings.output_hz * self.settings.dt))))
-                                     * self.settings.dt),
+        meta = dict(output_hz=1.0 / (self.rec_every * self.settings.dt),
                     dt=self.settings.dt, creep_model=self.settings.creep_model, mu=self.settings.mu,
                     speed0=float(self.par[K.P_V0]), accel=float(self.par[K.P_ACC]), s_start=self.s_start,
                     static_approach=self.dz0, wheel_load=m.wheel_load, r_ref=self.wrt.r_ref,
