@@ -191,7 +191,7 @@ class RunResult:
         return float(self.t[-1] - self.t[0]) / self.wall_time if self.wall_time > 0 and self.t.size else 0.0
 
 
-def _pars(settings: RunSettings, V0, acc, s0, alpha):
+def _pars(settings: RunSettings, V0, acc, s0, alpha, y_max):
     par = np.zeros(K.NPAR)
     par[K.P_G] = G_ACC
     par[K.P_V0] = V0
@@ -206,7 +206,7 @@ def _pars(settings: RunSettings, V0, acc, s0, alpha):
     par[K.P_EXT] = 1.0 if settings.polach_extension else 0.0
     par[K.P_HC_ALPHA] = alpha
     par[K.P_VMIN] = settings.v_min
-    par[K.P_YMAX] = settings.y_max
+    par[K.P_YMAX] = y_max
     return par
 
 
@@ -230,12 +230,12 @@ class Simulation:
         if self.available <= 0:
             raise InputError(f"track of {track.length:.0f} m is too short for the vehicle")
         alpha = self.settings.contact_damping / model.wheel_load
-        self.par = _pars(self.settings, speed, accel, self.s_start, alpha)
+        # derailment bound: the configured one, inside the table's lateral range
+        self.y_max = min(self.settings.y_max, abs(wrt.y[0]) - wrt.dy, wrt.y[-1] - wrt.dy)
+        self.par = _pars(self.settings, speed, accel, self.s_start, alpha, self.y_max)
         self.polach_par = np.array(POLACH_2005["dry"], float)
         self.state = np.zeros(2 * model.nb * K.NQ)
         self.t = 0.0
-        self.y_max = min(self.settings.y_max, abs(wrt.y[0]) - wrt.dy, wrt.y[-1] - wrt.dy)
-        self.par[K.P_YMAX] = self.y_max
         self.rec_every = max(1, int(round(1.0 / (self.settings.output_hz * self.settings.dt))))
         self._settle()
 
