@@ -17,6 +17,7 @@ include: "rules/profiles.smk"
 include: "rules/geometry.smk"
 include: "rules/track.smk"
 include: "rules/vehicle.smk"
+include: "rules/objectives.smk"
 
 
 wildcard_constraints:
@@ -35,3 +36,4 @@ rule all:
         rail_comparison=f"{RES}/geometry/rail_comparison.csv",
         track=f"{RES}/track/irregularities.h5",
         track_runs=expand(f"{RES}/runs/{{pid}}.h5", pid=PIDS),
+        objective_table=f"{RES}/objectives/table.parquet",

@@ -83,6 +83,34 @@ properties:
       E_GPa: {type: number, exclusiveMinimum: 0, default: 210.0}
       G_GPa: {type: number, exclusiveMinimum: 0, default: 82.0}
       nu: {type: number, minimum: 0, maximum: 0.5, default: 0.28}
+  critical_speed:
+    type: object
+    default: {}
+    additionalProperties: false
+    properties:
+      v0_kmh: {type: number, exclusiveMinimum: 0, default: 400.0}
+      accel: {type: number, exclusiveMaximum: 0, minimum: -2, default: -0.1}
+      v_low_kmh: {type: number, exclusiveMinimum: 1, default: 100.0}
+      kick_amplitude_mm: {type: number, minimum: 0, maximum: 20, default: 4.0}
+      kick_length_m: {type: number, exclusiveMinimum: 0, default: 30.0}
+      kick_start_m: {type: number, minimum: 0, default: 50.0}
+      threshold_mm: {type: number, exclusiveMinimum: 0, default: 0.5}
+      hold_s: {type: number, minimum: 1, default: 10.0}
+      settle_s: {type: number, minimum: 0, default: 3.0}
+      output_hz: {type: number, minimum: 100, default: 100.0}
+      linear_amplitude_mm: {type: number, exclusiveMinimum: 0, maximum: 10, default: 3.0}
+      linear_speeds_kmh:
+        type: array
+        items: {type: number, exclusiveMinimum: 0}
+        minItems: 2
+        maxItems: 2
+        default: [50.0, 600.0]
+  objectives:
+    type: object
+    default: {}
+    additionalProperties: false
+    properties:
+      wear_include_spin: {type: boolean, default: false}
   cci:
     type: object
     default: {}

@@ -25,6 +25,23 @@ contact:
   G_GPa: 82.0
   nu: 0.28
 
+critical_speed:               # the deceleration method (paper Sect. 3.2.1.2) and the linear analysis
+  v0_kmh: 400.0               # initial speed
+  accel: -0.1                 # m/s^2
+  v_low_kmh: 100.0            # lowest speed simulated: still hunting there -> v_cr reported as <= v_low
+  kick_amplitude_mm: 4.0      # lateral alignment excitation: one sine period of this amplitude
+  kick_length_m: 30.0         # ... and length
+  kick_start_m: 50.0          # ... from this track position
+  threshold_mm: 0.5           # Hilbert-envelope threshold of the leading wheelset's lateral displacement
+  hold_s: 10.0                # the envelope must stay below the threshold this long ("for good")
+  settle_s: 3.0               # below it this soon after the excitation: no hunting at v0 (v_cr >= v0)
+  output_hz: 100.0            # sampling of the decelerating run
+  linear_amplitude_mm: 3.0    # amplitude of the harmonic linearisation (equivalent conicity) of the linear model
+  linear_speeds_kmh: [50.0, 600.0]   # speed range of the linear stability scan
+
+objectives:
+  wear_include_spin: false   # wt, wf with the spin work |Mz·φ| (the paper's Eq. 7: without)
+
 cci:
   sigma_mm: 2.5
   window_mm: 0.1

@@ -67,3 +67,23 @@ rule rail_comparison:
         roll=config["geometry"]["roll"],
     script:
         "../scripts/rail_comparison.py"
+
+
+rule cci:
+    input:
+        table=f"{RES}/geometry/{{pid}}.h5",
+        distribution=f"{RES}/objectives/track/{{pid}}_ydist.csv",
+    output:
+        row=f"{RES}/objectives/cci/{{pid}}.parquet",
+        figure=f"{RES}/objectives/cci/{{pid}}.png",
+    log:
+        f"{LOGS}/cci/{{pid}}.log",
+    benchmark:
+        f"{BENCH}/cci/{{pid}}.tsv"
+    conda:
+        "../envs/wpfts.yaml"
+    params:
+        cci=config["cci"],
+        rail=f"{config['rail']['profile']} {config['rail']['cant']}",
+    script:
+        "../scripts/cci.py"

@@ -25,3 +25,51 @@ rule track_run:
         geometry=config["geometry"],
     script:
         "../scripts/track_run.py"
+
+
+rule track_objectives:
+    input:
+        run=f"{RES}/runs/{{pid}}.h5",
+    output:
+        row=f"{RES}/objectives/track/{{pid}}.parquet",
+        distribution=f"{RES}/objectives/track/{{pid}}_ydist.csv",
+        figure=f"{RES}/objectives/track/{{pid}}.png",
+    log:
+        f"{LOGS}/track_objectives/{{pid}}.log",
+    benchmark:
+        f"{BENCH}/track_objectives/{{pid}}.tsv"
+    conda:
+        "../envs/wpfts.yaml"
+    threads: 1
+    resources:
+        mem_mb=2000,
+    params:
+        vehicle_file=config["vehicle"]["parameters"],
+        include_spin=config["objectives"]["wear_include_spin"],
+    script:
+        "../scripts/track_objectives.py"
+
+
+rule critical_speed:
+    input:
+        profile=f"{RES}/profiles/{{pid}}.csv",
+    output:
+        row=f"{RES}/objectives/stability/{{pid}}.parquet",
+        figure=f"{RES}/objectives/stability/{{pid}}.png",
+    log:
+        f"{LOGS}/critical_speed/{{pid}}.log",
+    benchmark:
+        f"{BENCH}/critical_speed/{{pid}}.tsv"
+    conda:
+        "../envs/wpfts.yaml"
+    threads: 1
+    resources:
+        mem_mb=1000,
+    params:
+        track=TRACK_PARAMS,
+        contact=config["contact"],
+        vehicle=VEHICLE_MODEL,
+        geometry=config["geometry"],
+        critical_speed=config["critical_speed"],
+    script:
+        "../scripts/critical_speed.py"

@@ -113,3 +113,66 @@ def test_usfd_wear_function():
     assert wear_depth(50.0, 1000.0) == pytest.approx(55e-9 * 1000 * 1e6 / 7850.0)
     with pytest.raises(InputError, match=">= 0"):
         usfd_wear_rate(-1.0)
+
+
+def _synthetic_run(T=12.0, fs=500.0, V=50.0):
+    """A stored run with known signals: wheelset 1 right wheel on the tread (Q 60 kN, Y 6 kN, creep forces
+    Fx 1 kN at ξ 1e-3, Fy 2 kN at η 2e-3), left wheel also on the flange from 5 s on (second patch at −30 mm, its Q, Y left
+    zero so that the filtered Q and Y stay steady);
+    other wheelsets at Q0; floor: 4 Hz sinusoids of 1 m/s² (ax, ay) and 0.5 m/s² (az)."""
+    from wpfts.vehicle.simulate import StoredRun
+
+    n = int(T * fs)
+    t = np.arange(n) / fs
+    c = {k: np.zeros((n, 4, 2, 2)) for k in ("N", "Fx", "Fy", "Mz", "xi", "eta", "spin", "s_wheel", "a", "b",
+                                             "Q", "Y")}
+    c["N"][:, :, :, 0] = c["Q"][:, :, :, 0] = 54e3
+    c["a"][:, :, :, 0] = c["b"][:, :, :, 0] = 6e-3
+    c["Q"][:, 0, 0, 0] = c["N"][:, 0, 0, 0] = 60e3
+    c["Y"][:, 0, 0, 0] = 6e3
+    c["Fx"][:, 0, 0, 0], c["xi"][:, 0, 0, 0] = -1e3, 1e-3
+    c["Fy"][:, 0, 0, 0], c["eta"][:, 0, 0, 0] = -2e3, 2e-3
+    fl = t >= 5.0
+    c["N"][fl, 0, 1, 1] = 10e3
+    c["Fy"][fl, 0, 1, 1], c["eta"][fl, 0, 1, 1] = -3e3, 1e-3
+    c["s_wheel"][fl, 0, 1, 1] = -0.030
+    c["a"][fl, 0, 1, 1] = c["b"][fl, 0, 1, 1] = 2e-3
+    a = np.sin(2 * np.pi * 4.0 * t)[:, None] * np.ones(3)
+    data = {"time/t": t, "time/s": V * t, "wheelsets/y_rel": np.tile(np.sin(t)[:, None] * 1e-3, (1, 4)),
+            "floor/ax": a, "floor/ay": a, "floor/az": 0.5 * a, **{f"contact/{k}": v for k, v in c.items()}}
+    return StoredRun(data, {"output_hz": fs, "status": "ok"})
+
+
+def test_track_objectives_on_a_synthetic_run():
+    from wpfts.assess.track_run import track_objectives
+
+    Q0 = 54e3
+    run = _synthetic_run()
+    o = track_objectives(run, Q0)
+    L = 50.0 * (run["time/t"][-1])  # m run
+    # tread: (1e3·1e-3 + 2e3·2e-3) N = 5 N over the whole run; flange: 3 N over the last 7 s
+    assert o["wt"] == pytest.approx(5.0 * L, rel=1e-3)
+    assert o["wf"] == pytest.approx(3.0 * 50.0 * 7.0, rel=2e-3)
+    # fatigue: tread FI = 2236/60e3 − 2π·36e-6·300e6/180e3 < 0; flange FI = 0.3 − 2π·4e-6·300e6/30e3 > 0
+    assert o["fsu"] == pytest.approx(50.0 * 7.0, rel=2e-3)
+    assert o["Q"] == pytest.approx(60e3, rel=1e-3)
+    assert o["H"] == pytest.approx(6e3, rel=1e-3)
+    assert o["fde"] == pytest.approx(0.1, rel=1e-3)
+    # first bogie: right 60 + 54, left 54 + 54: η = (114 − 108)/222
+    assert o["eta"] == pytest.approx(6 / 222, rel=1e-3)
+    wd, wb = abs(weighting_response("Wd", 4.0)), abs(weighting_response("Wb", 4.0))
+    assert o["Nmv"] == pytest.approx(6 * np.sqrt(2 * wd**2 + (0.5 * wb) ** 2) / np.sqrt(2), rel=2e-3)
+    assert o["Nmv_centre"] == pytest.approx(o["Nmv"])
+    assert o["Q_ok"] and o["H_ok"] and o["fde_ok"] and o["eta_ok"] and o["safety_ok"]
+    assert o["Q_limit"] == pytest.approx(Q0 + 90e3)
+
+
+def test_track_objectives_bad_input():
+    from wpfts.assess.track_run import track_objectives
+
+    run = _synthetic_run()
+    del run.data["contact/s_wheel"]
+    with pytest.raises(InputError, match="'r.h5': missing channel.*contact/s_wheel"):
+        track_objectives(run, 54e3, name="r.h5")
+    with pytest.raises(InputError, match="shorter than one 5 s EN 12299 block"):
+        track_objectives(_synthetic_run(T=4.0), 54e3, name="r.h5")

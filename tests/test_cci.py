@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.special import erf
 
-from wpfts.assess.cci import contact_movement, gaussian_cci, mbs_cci, tread_boundary_displacement
+from wpfts.assess.cci import contact_movement, displacement_density, gaussian_cci, mbs_cci, tread_boundary_displacement
 from wpfts.errors import InputError
 from wpfts.geometry.layout import track_geometry
 from wpfts.profiles import s1002
@@ -40,9 +40,29 @@ def test_mbs_cci_with_gaussian_displacements_equals_polachs():
     y = np.arange(-1000, 1001) * 0.02
     yc = -26.0 + 3 * sigma * k - k * y  # reaches −26 mm at y = 3σ
     samples = np.random.default_rng(1).normal(0.0, sigma, 2_000_000)
-    cci, yb = mbs_cci(y, yc, samples)
-    assert yb == pytest.approx(3 * sigma, abs=1e-9)
-    assert cci == pytest.approx(gaussian_cci(y, yc, sigma), rel=0.01)
+    out = mbs_cci(y, yc, *displacement_density(samples))
+    assert out["y_b"] == pytest.approx(3 * sigma, abs=1e-9)
+    assert out["CCI"] == pytest.approx(gaussian_cci(y, yc, sigma), rel=0.01)
+    assert out["CCI_right"] == pytest.approx(out["CCI_left"], rel=0.01)
+
+
+def test_mbs_cci_of_a_uniform_distribution():
+    # y_C = −26 + 2(5 − y_WS): dy_C = 2, y_b = 5 mm; displacements uniform on ±2 mm (density 1/4 per mm):
+    # CCI = (1/2y_b)·∫_{−2}^{2} (1/4)/2 dy = (1/10)·(1/2) = 0.05 per mm, for both wheels
+    y = np.arange(-1000, 1001) * 0.02
+    centres = np.arange(-199.5, 200) * 0.1
+    dens = np.where(np.abs(centres) < 2.0, 0.25, 0.0)
+    out = mbs_cci(y, -26.0 + 2.0 * (5.0 - y), centres, dens)
+    assert out["y_b"] == pytest.approx(5.0, abs=1e-9)
+    assert out["CCI"] == pytest.approx(0.05, rel=0.01) and out["CCI_left"] == pytest.approx(0.05, rel=0.01)
+    # a distribution on the right only: the right wheel sees its own movement, the left the mirrored one
+    yc = np.where(y < 0, -26.0 + 2.0 * (5.0 - y), -26.0 + 4.0 * (2.5 - y))  # dy_C = 2 left of 0, 4 right
+    one = np.where((centres > 0) & (centres < 2.0), 0.5, 0.0)
+    out = mbs_cci(y, yc, centres, one)
+    assert out["CCI_right"] == pytest.approx(1 / (2 * 2.5) * 1 / 4, rel=0.01)
+    assert out["CCI_left"] == pytest.approx(1 / (2 * 2.5) * 1 / 2, rel=0.01)
+    with pytest.raises(InputError, match="integrates to"):
+        mbs_cci(y, yc, centres, 2 * one)
 
 
 def test_contact_jump_and_stuck_contact_are_finite():

@@ -193,7 +193,7 @@ def test_results_independent_of_the_step(model, wrt):
         sim = Simulation(model, wrt, track_arrays(lay, irr), V200, settings=RunSettings(dt=dt))
         res = sim.run()
         Q = res.contact("Q")[:, 0].sum(-1)
-        out.append((np.std(res.y_rel[:, 0]), Q.max(), res.contact("Tgamma")[:, 0].sum(), np.std(res.floor_acc[:, 1, 0])))
+        out.append((np.std(res.y_rel[:, 0]), Q.max(), res.contact("Tgamma")[:, 0].sum(), np.std(res.floor_acc[:, 1, 1])))
     a, b = np.array(out)
     assert np.all(np.abs(a / b - 1) < 0.01)  # stated tolerance: 1 % on these run measures
 

@@ -89,14 +89,32 @@ def displacement_density(samples_mm, bin_mm: float = 0.1, extent_mm: float = 20.
     return 0.5 * (edges[1:] + edges[:-1]), counts / (x.size * bin_mm)
 
 
-def mbs_cci(y_mm, yc_mm, samples_mm, bin_mm: float = 0.1, window_mm: float = DY_WINDOW_MM) -> tuple[float, float]:
-    """MBS-based CCI (Eq. 15) from simulated lateral displacements of the first wheelset: (CCI, y_b), mm."""
-    y_mm = np.asarray(y_mm, float)
+def mbs_cci(y_mm, yc_mm, centres_mm, density, window_mm: float = DY_WINDOW_MM) -> dict:
+    """MBS-based CCI (Eq. 15) from the first wheelset's simulated displacement distribution (histogram bin
+    centres, mm, uniform; density, 1/mm, normalised over all samples, :func:`displacement_density`).
+
+    Returns ``CCI`` (1/mm, the mean of the two wheels), ``CCI_right``, ``CCI_left`` and ``y_b`` (mm). The
+    right wheel's contact is y_C(y_WS) of the table; the left wheel's, by symmetry, y_C(−y_WS); each wheel's
+    CC is integrated over ±y_b against the same distribution, which is asymmetric in curves.
+    """
+    y_mm, yc_mm = np.asarray(y_mm, float), np.asarray(yc_mm, float)
+    centres, dens = np.asarray(centres_mm, float), np.asarray(density, float)
+    if centres.ndim != 1 or centres.shape != dens.shape or centres.size < 2 or np.any(dens < 0):
+        raise InputError("CCI: the displacement distribution needs bin centres and non-negative densities")
+    bin_mm = float(centres[1] - centres[0])
+    if not np.allclose(np.diff(centres), bin_mm, rtol=1e-6, atol=1e-9) or bin_mm <= 0:
+        raise InputError("CCI: the displacement distribution's bins must be uniform and increasing")
+    if abs(float(np.sum(dens)) * bin_mm - 1.0) > 1e-6:
+        raise InputError(f"CCI: the displacement distribution integrates to {np.sum(dens) * bin_mm:.6f}, not 1")
     yb = tread_boundary_displacement(y_mm, yc_mm)
-    if y_mm[0] > -yb:
-        raise InputError(f"CCI: the contact table starts at {y_mm[0]:.2f} mm, inside -y_b = {-yb:.2f} mm")
-    centres, dens = displacement_density(samples_mm, bin_mm, max(abs(y_mm[0]), y_mm[-1]))
+    if y_mm[0] > -yb or y_mm[-1] < yb:
+        raise InputError(f"CCI: the contact table ({y_mm[0]:.2f} … {y_mm[-1]:.2f} mm) does not cover ±y_b = "
+                         f"±{yb:.2f} mm")
     dyc = contact_movement(y_mm, yc_mm, window_mm)
     # the distribution as a step function on the table grid (each table position takes its bin's density)
-    idx = np.clip(np.searchsorted(centres + 0.5 * bin_mm, y_mm), 0, centres.size - 1)
-    return _integrate(y_mm, dens[idx] / dyc, -yb, yb) / (2 * yb), yb
+    idx = np.searchsorted(centres - 0.5 * bin_mm, y_mm, side="right") - 1
+    phi = np.where((idx >= 0) & (idx < centres.size), dens[np.clip(idx, 0, centres.size - 1)], 0.0)
+    right = _integrate(y_mm, phi / dyc, -yb, yb) / (2 * yb)
+    # left wheel: at y_WS its contact moves as the right wheel's at −y_WS (table symmetric in y)
+    left = _integrate(y_mm, phi / np.interp(-y_mm, y_mm, dyc), -yb, yb) / (2 * yb)
+    return {"CCI": 0.5 * (right + left), "CCI_right": right, "CCI_left": left, "y_b": yb}

@@ -13,11 +13,13 @@ from wpfts.optimise.weights import OBJECTIVES, objective_columns, weighted_objec
 
 
 def usable_samples(table: pd.DataFrame) -> pd.DataFrame:
-    """Samples with design variables and status 'ok' (when the table has a status column)."""
+    """Samples (sid >= 0) with design variables and status 'ok' (when the table has these columns)."""
     for c in ("alpha1", "alpha2"):
         if c not in table.columns:
             raise InputError(f"objective table: missing column '{c}'")
     t = table if "status" not in table.columns else table[table["status"] == "ok"]
+    if "sid" in t.columns:
+        t = t[t["sid"] >= 0]  # the baseline (sid -1) is not a sample of the design
     if len(t) < MIN_SAMPLES:
         raise InputError(f"objective table: {len(t)} usable samples; the surrogate needs at least {MIN_SAMPLES}")
     return t.reset_index(drop=True)

@@ -67,7 +67,7 @@ def _lookup(tab, ds, s, col):
 
 @njit(cache=True)
 def rec_size(nb, nw, nf):
-    return 3 + 3 * nb * NQ + nw + nw * 4 * NF + 2 * nf
+    return 3 + 3 * nb * NQ + nw + nw * 4 * NF + 3 * nf
 
 
 @njit(cache=True)
@@ -328,7 +328,9 @@ def rhs(t, x, dx, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, ct_y0, ct_
         for j in range(nbq):
             rec[3 + 2 * nbq + j] = dx[nbq + j]
         # floor accelerations of the car body (body 0) as an accelerometer on the floor measures them,
-        # without the static 1 g: lateral and vertical, in the car body's frame
+        # without the static 1 g: longitudinal, lateral and vertical, in the car body's frame (no
+        # longitudinal DOF: the longitudinal one is the imposed acceleration, the pitch acceleration at
+        # the floor's height below the centre of gravity and the pitch-tilted gravity)
         ro = rc + nw * 4 * NF
         kap = work[0]
         pht = work[1]
@@ -339,8 +341,10 @@ def rhs(t, x, dx, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, ct_y0, ct_
             az = dx[nbq + 1] - dx[nbq + 3] * px
             fy = ay + ac * np.cos(pht) - g * np.sin(pht)
             fz = az - ac * np.sin(pht) - g * np.cos(pht)
-            rec[ro + 2 * p] = fy + x[2] * fz
-            rec[ro + 2 * p + 1] = fz - x[2] * fy + g
+            ax = acc + dx[nbq + 3] * pz
+            rec[ro + 3 * p] = ax - x[3] * fz
+            rec[ro + 3 * p + 1] = fy + x[2] * fz
+            rec[ro + 3 * p + 2] = fz - x[2] * fy + g
     return status
 
 

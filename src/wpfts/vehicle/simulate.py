@@ -177,9 +177,9 @@ class RunResult:
 
     @property
     def floor_acc(self):
-        """(n, position, [lateral, vertical]) floor accelerations, m/s²."""
+        """(n, position, [longitudinal, lateral, vertical]) floor accelerations, m/s²."""
         o = 3 + 3 * self.nb * K.NQ + self.nw + self.nw * 4 * K.NF
-        return self.rec[:, o:o + 2 * self.nf].reshape(-1, self.nf, 2)
+        return self.rec[:, o:o + 3 * self.nf].reshape(-1, self.nf, 3)
 
     @property
     def fs(self) -> float:
@@ -270,6 +270,17 @@ class Simulation:
         dx, st = K.derivative(self.t if t is None else t, x, *self.args(), rec)
         return (dx, st, rec) if record else (dx, st)
 
+    def rebase(self, speed: float, accel: float = 0.0) -> None:
+        """Continue from the current state at ``speed`` (m/s) and ``accel``: the time origin moves to now and
+        the distance run so far is kept (for constant-speed runs started from a decelerating one's state)."""
+        if not speed > self.settings.v_min:
+            raise InputError(f"vehicle speed {speed!r} m/s must be > {self.settings.v_min} m/s")
+        s_now = self.par[K.P_S0] + self.par[K.P_V0] * self.t + 0.5 * self.par[K.P_ACC] * self.t**2
+        self.available -= s_now - self.par[K.P_S0]
+        self.par[K.P_S0], self.par[K.P_V0], self.par[K.P_ACC] = s_now, speed, accel
+        self.s_start = float(s_now)
+        self.t = 0.0
+
     def distance_to_time(self, distance: float) -> float:
         V0, a = self.par[K.P_V0], self.par[K.P_ACC]
         if a == 0:
@@ -279,14 +290,22 @@ class Simulation:
             return -V0 / a
         return (-V0 + np.sqrt(disc)) / a
 
-    def run(self, distance: float | None = None, chunk_s: float = 1.0, stop=None, log=None) -> RunResult:
-        """Integrate over ``distance`` m (default: to the end of the track). ``stop(result_so_far)`` may
-        return a reason string to end the run early (checked after every chunk)."""
+    def run(self, distance: float | None = None, chunk_s: float = 1.0, stop=None, log=None,
+            duration: float | None = None) -> RunResult:
+        """Integrate over ``distance`` m from the start (default: to the end of the track), or, with
+        ``duration``, for that many seconds from the current time (a run continued in segments).
+        ``stop(result_so_far)`` may return a reason string to end the run early (checked after every chunk)."""
         st_ = self.settings
-        dist = self.available if distance is None else float(distance)
-        if dist > self.available + 1e-6:
-            raise InputError(f"run distance {dist:.0f} m exceeds the {self.available:.0f} m the track allows")
-        T = self.distance_to_time(dist)
+        if duration is not None:
+            T = float(duration)
+            s_end = self.s_start + self.par[K.P_V0] * (self.t + T) + 0.5 * self.par[K.P_ACC] * (self.t + T) ** 2
+            if s_end - self.s_start > self.available + 1e-6:
+                raise InputError(f"run to {s_end:.0f} m exceeds the {self.available:.0f} m the track allows")
+        else:
+            dist = self.available if distance is None else float(distance)
+            if dist > self.available + 1e-6:
+                raise InputError(f"run distance {dist:.0f} m exceeds the {self.available:.0f} m the track allows")
+            T = self.distance_to_time(dist)
         rec_every = self.rec_every
         n_total = int(np.floor(T / st_.dt))
         nrec = K.rec_size(self.model.nb, self.model.nw, self.model.floor.shape[0])
@@ -366,8 +385,8 @@ def write_run(res: RunResult, path: str | os.PathLike, attrs: dict | None = None
                 ds(g, name, res.contact(name), u, "f4")
             g = f.create_group("floor")
             g.attrs["positions"] = res.floor_names
-            ds(g, "ay", res.floor_acc[:, :, 0], "m/s^2", "f4")
-            ds(g, "az", res.floor_acc[:, :, 1], "m/s^2", "f4")
+            for k, name in enumerate(("ax", "ay", "az")):
+                ds(g, name, res.floor_acc[:, :, k], "m/s^2", "f4")
             for k, v in {**res.meta, **(attrs or {})}.items():
                 f.attrs[k] = v
             f.attrs["status"] = res.status

@@ -1,0 +1,331 @@
+"""Critical speed v_cr (paper Sect. 3.2.1.2): the deceleration method with a Hilbert-envelope criterion, and
+a linear stability analysis of the same model.
+
+Nonlinear (the paper's method, ``shared/reference/vehicle_contact.md`` §6.1): ideal straight track, start at
+V0 = 400 km/h, speed falling at 0.1 m/s², a lateral alignment excitation of 4 mm amplitude over 30 m from
+50 m (one full sine period, so the track returns to its centre line). The envelope of the leading
+wheelset's lateral displacement is |analytic signal| (Hilbert transform, FFT over the record so far); the
+critical speed is the speed at which the envelope falls below 0.5 mm *for good*: the run stops once the
+envelope has stayed below the threshold for ``hold_s`` seconds (the last second of the record, where the
+FFT-based envelope has its end effect, is not used for the decision). Edge cases, each with its status:
+
+* ``stable_at_v0``: the envelope is below the threshold within ``settle_s`` of the last wheelset leaving
+  the excitation — the vehicle does not hunt at V0; v_cr is reported as V0 (a lower bound, "≥ V0");
+* ``hunting_at_v_low``: still hunting when the speed reaches the lowest simulated speed; v_cr is reported as
+  v_low (an upper bound, "≤ v_low");
+* ``derailed`` (or ``diverged``): the run's reason; v_cr NaN.
+
+Linear: eigenvalues of the model linearised about the centred running state on ideal straight track.
+The wheel–rail geometry enters with its equivalent (harmonically linearised) form: the Jacobian columns of
+the wheelsets' lateral displacements are describing-function gains at the amplitude A (default 3 mm,
+EN 15302), (1/πA)∫₀^{2π} f(A sin θ) sin θ dθ, each displaced position taken with the wheelset resting on
+the rails (its height and roll solved so that its vertical and roll accelerations vanish, as the stiff
+contact makes them follow the geometry), so the rolling-radius difference enters as the equivalent
+conicity of the profile pair at A, its contact-angle and roll terms alike; every other column is a small
+central difference. The linear critical speed is the lowest speed at which an eigenvalue's real part
+becomes positive (the Hopf point of the quasi-linear model); it is not the fold speed the nonlinear run
+finds and is usually higher.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.signal import hilbert
+
+from wpfts.errors import InputError
+from wpfts.vehicle import _kernel as K
+from wpfts.vehicle.simulate import RunSettings, Simulation, TrackInput
+
+KMH = 1 / 3.6
+
+
+@dataclass
+class CriticalSpeedSettings:
+    """The deceleration run (SI unless named)."""
+
+    v0_kmh: float = 400.0
+    accel: float = -0.1  # m/s²
+    v_low_kmh: float = 100.0
+    kick_amplitude_mm: float = 4.0
+    kick_length_m: float = 30.0
+    kick_start_m: float = 50.0
+    threshold_mm: float = 0.5
+    hold_s: float = 10.0
+    settle_s: float = 3.0
+    segment_s: float = 5.0
+    output_hz: float = 100.0
+    linear_amplitude_mm: float = 3.0
+    linear_speeds_kmh: tuple = (50.0, 600.0)
+
+    def check(self):
+        if not (self.accel < 0 and self.v0_kmh > self.v_low_kmh > 1.0):
+            raise InputError(f"critical speed: needs accel < 0 and v0 > v_low > 1 km/h (got accel {self.accel}, "
+                             f"v0 {self.v0_kmh}, v_low {self.v_low_kmh})")
+        if not (self.kick_amplitude_mm >= 0 and self.kick_length_m > 0 and self.kick_start_m >= 0):
+            raise InputError("critical speed: the excitation needs amplitude >= 0, length > 0, start >= 0")
+        if not (self.threshold_mm > 0 and self.hold_s > 1.0 and self.settle_s >= 0 and self.segment_s >= 1.0):
+            raise InputError("critical speed: threshold > 0, hold_s > 1 s, settle_s >= 0, segment_s >= 1 s")
+        if not (0 < self.linear_amplitude_mm <= 10):
+            raise InputError("critical speed: the linearisation amplitude must lie in (0, 10] mm")
+
+    @classmethod
+    def from_config(cls, cfg: dict) -> "CriticalSpeedSettings":
+        known = cls.__dataclass_fields__
+        bad = [k for k in cfg if k not in known]
+        if bad:
+            raise InputError(f"critical_speed: unknown key(s) {', '.join(bad)}")
+        out = cls(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in cfg.items()})
+        out.check()
+        return out
+
+
+def kick_track(length: float, amplitude: float, start: float, wavelength: float, ds: float = 0.05) -> TrackInput:
+    """Ideal straight track with one full sine period of alignment (amplitude m, from ``start`` over
+    ``wavelength`` m)."""
+    s = np.arange(int(np.ceil(length / ds)) + 2) * ds
+    tab = np.zeros((s.size, 7))
+    k = (s >= start) & (s <= start + wavelength)
+    tab[k, 4] = amplitude * np.sin(2 * np.pi * (s[k] - start) / wavelength)
+    return TrackInput(tab, ds, float(s[-1]), f"straight, alignment kick {amplitude * 1e3:g} mm over "
+                                             f"{wavelength:g} m at {start:g} m")
+
+
+def hilbert_envelope(y) -> np.ndarray:
+    """|y + i H[y]|, the envelope of an oscillation about zero (FFT over the whole record)."""
+    y = np.asarray(y, float)
+    if y.ndim != 1 or y.size < 4:
+        raise InputError("Hilbert envelope: needs a 1-D signal of at least 4 samples")
+    return np.abs(hilbert(y))
+
+
+@dataclass
+class CriticalSpeedResult:
+    vcr_kmh: float
+    status: str  # found | stable_at_v0 | hunting_at_v_low | derailed | diverged
+    reason: str
+    t: np.ndarray
+    V: np.ndarray
+    y: np.ndarray
+    envelope: np.ndarray
+    wall_time: float
+    settings: CriticalSpeedSettings
+    meta: dict = field(default_factory=dict)
+
+    @property
+    def bound(self) -> str:
+        """'=' a found value, '>=' a lower bound (stable at V0), '<=' an upper bound, '' none."""
+        return {"found": "=", "stable_at_v0": ">=", "hunting_at_v_low": "<="}.get(self.status, "")
+
+
+def _crossing(t, env, threshold, t_trust):
+    """Index of the first sample after the last one (before t_trust) at or above the threshold; None if the
+    envelope never reached it; -1 if it is still at or above it at t_trust."""
+    trusted = t <= t_trust
+    above = np.flatnonzero(trusted & (env >= threshold))
+    if above.size == 0:
+        return None
+    last = above[-1]
+    return -1 if last >= np.flatnonzero(trusted)[-1] else last + 1
+
+
+def critical_speed(model, wrt, cs: CriticalSpeedSettings | None = None, settings: RunSettings | None = None,
+                   log=None) -> CriticalSpeedResult:
+    """The deceleration run of ``model`` on ``wrt`` (the profile pair's table) and its critical speed."""
+    cs = cs or CriticalSpeedSettings()
+    cs.check()
+    base = settings or RunSettings()
+    rs = RunSettings(**{**base.__dict__, "output_hz": cs.output_hz})
+    V0, v_low = cs.v0_kmh * KMH, cs.v_low_kmh * KMH
+    x = model.bodies[:, 4]
+    length = (V0**2 - v_low**2) / (2 * -cs.accel) + (x.max() - x.min()) + 50.0
+    track = kick_track(length, cs.kick_amplitude_mm * 1e-3, cs.kick_start_m, cs.kick_length_m)
+    sim = Simulation(model, wrt, track, V0, accel=cs.accel, settings=rs)
+    # time at which the last wheelset leaves the excitation
+    s_last = sim.s_start + x[model.ws].min()
+    t_exc = max(0.0, (cs.kick_start_m + cs.kick_length_m - s_last) / V0)
+    thr = cs.threshold_mm * 1e-3
+    ts, Vs, ys = [], [], []
+    t0 = time.perf_counter()
+    status, reason = "", ""
+    while True:
+        T = min(cs.segment_s, (sim.par[K.P_V0] + cs.accel * sim.t - v_low) / -cs.accel)
+        r = sim.run(duration=max(T, 1.0 / cs.output_hz), chunk_s=cs.segment_s)
+        ts.append(r.t)
+        Vs.append(r.V)
+        ys.append(r.y_rel[:, 0])
+        t, V, y = np.concatenate(ts), np.concatenate(Vs), np.concatenate(ys)
+        if r.status != "ok":
+            status, reason = r.status, r.reason
+            break
+        env = hilbert_envelope(y)
+        t_trust = t[-1] - 1.0
+        i = _crossing(t, env, thr, t_trust)
+        at_low = V[-1] <= v_low + 1e-9
+        if log is not None:
+            log(t[-1], V[-1], float(env[t <= t_trust].max(initial=0.0) if i != -1 else env[-1]))
+        if i is not None and i != -1 and t_trust - t[i] >= cs.hold_s:
+            if t[i] <= t_exc + cs.settle_s:
+                status = "stable_at_v0"
+                reason = (f"no sustained hunting at {cs.v0_kmh:g} km/h: the envelope fell below {cs.threshold_mm} "
+                          f"mm {t[i] - t_exc:.2f} s after the excitation")
+            else:
+                status = "found"
+                reason = (f"the envelope fell below {cs.threshold_mm} mm for good at t = {t[i]:.2f} s, "
+                          f"V = {V[i] / KMH:.2f} km/h")
+            break
+        if i is None and t_trust >= t_exc + cs.settle_s + cs.hold_s:
+            status = "stable_at_v0"
+            reason = f"the envelope never reached {cs.threshold_mm} mm after the excitation"
+            break
+        if at_low:
+            if i is not None and (i == -1 or t_trust - t[i] < cs.hold_s):
+                status = "hunting_at_v_low"
+                reason = f"still hunting at the lowest simulated speed, {cs.v_low_kmh:g} km/h"
+            else:
+                status, reason = "found", "the envelope fell below the threshold near the lowest speed"
+            break
+    wall = time.perf_counter() - t0
+    env = hilbert_envelope(y) if y.size >= 4 else np.abs(y)
+    if status == "found":
+        i = _crossing(t, env, thr, t[-1] - 1.0)
+        vcr = float(V[i] / KMH)
+    elif status == "stable_at_v0":
+        vcr = cs.v0_kmh
+    elif status == "hunting_at_v_low":
+        vcr = cs.v_low_kmh
+    else:
+        vcr = float("nan")
+    return CriticalSpeedResult(vcr, status, reason, t, V, y, env, wall, cs,
+                               meta={"t_excitation_end": t_exc, "track": track.description})
+
+
+# ----------------------------------------------------------------------------------------- linear
+def _on_rails(sim: Simulation, x: np.ndarray, k: int, nbq: int, iters: int = 8) -> np.ndarray:
+    """x with the height and roll of the body whose lateral index is k set so that its vertical and roll
+    accelerations vanish (the wheelset resting on the rails at its displaced position; Newton iterations)."""
+    iz = np.array([k + 1, k + 2])
+    x = x.copy()
+    # start from the rigid two-wheel contact of the table (both wheels at their lowest patch's height)
+    w = sim.wrt
+    u = np.clip((x[k] - w.y0) / w.dy, 0, w.y.size - 1.000001)
+    i, tt = int(u), u - int(u)
+    c = w.ctab[i] + tt * (w.ctab[i + 1] - w.ctab[i])  # (side, slot, field)
+    gap = np.where(c[:, :, K.CT_PRESENT] > 0.5, c[:, :, K.CT_GAP], np.inf)
+    j = np.argmin(gap, axis=1)
+    g_r, g_l = gap[0, j[0]], gap[1, j[1]]
+    a_r, a_l = c[0, j[0], K.CT_ARM], c[1, j[1], K.CT_ARM]
+    x[k + 2] = (g_r - g_l) / (a_r + a_l)
+    x[k + 1] = g_r - a_r * x[k + 2]
+    for _ in range(iters):
+        f = sim.derivative(x, 0.0)[0][nbq + iz]
+        if np.max(np.abs(f)) < 1e-9:
+            break
+        Jz = np.zeros((2, 2))
+        for j in range(2):
+            xp = x.copy()
+            xp[iz[j]] += 1e-8
+            Jz[:, j] = (sim.derivative(xp, 0.0)[0][nbq + iz] - f) / 1e-8
+        x[iz] -= np.linalg.lstsq(Jz, f, rcond=None)[0]
+    return x
+
+
+def _jacobian(sim: Simulation, lateral: set, amplitude: float, eps: float = 1e-7, n_theta: int = 32):
+    """Jacobian of the state derivative about the centred state. The columns of the wheelsets' lateral
+    displacements (state indices ``lateral``) are describing-function gains at the amplitude A, each
+    displaced position evaluated with the wheelset resting on the rails (height and roll following the
+    contact geometry, as they do through the stiff contact); all other columns are central differences."""
+    x0 = np.zeros_like(sim.state)
+    n = x0.size
+    nbq = n // 2
+    J = np.zeros((n, n))
+    theta = (np.arange(n_theta) + 0.5) * 2 * np.pi / n_theta
+    for k in range(n):
+        if k in lateral:
+            acc = np.zeros(n)
+            for th in theta:
+                xp = x0.copy()
+                xp[k] = amplitude * np.sin(th)
+                acc += sim.derivative(_on_rails(sim, xp, k, nbq), 0.0)[0] * np.sin(th)
+            J[:, k] = acc * (2.0 / n_theta) / amplitude  # (1/πA)∫ f sinθ dθ with dθ = 2π/n
+        else:
+            xp, xm = x0.copy(), x0.copy()
+            xp[k] += eps
+            xm[k] -= eps
+            J[:, k] = (sim.derivative(xp, 0.0)[0] - sim.derivative(xm, 0.0)[0]) / (2 * eps)
+    return J
+
+
+def _straight_sim(model, wrt, V, settings):
+    """The model on ideal straight track with linear (Kalker) creep: the linear analysis's creep law."""
+    base = settings or RunSettings()
+    rs = RunSettings(**{**base.__dict__, "creep_model": "kalker"})
+    return Simulation(model, wrt, TrackInput(np.zeros((4000, 7)), 0.05, 199.9, "straight"), V, settings=rs)
+
+
+def least_damped(model, wrt, V: float, amplitude: float = 3e-3, settings: RunSettings | None = None):
+    """(largest real part 1/s, its frequency Hz) among the oscillatory eigenvalues of the quasi-linear model
+    at speed V (m/s)."""
+    sim = _straight_sim(model, wrt, V, settings)
+    lateral = np.array([b * K.NQ for b in model.ws])
+    lam = np.linalg.eigvals(_jacobian(sim, set(lateral.tolist()), amplitude))
+    osc = lam[lam.imag > 1e-3]
+    i = int(np.argmax(osc.real))
+    return float(osc[i].real), float(osc[i].imag / (2 * np.pi))
+
+
+def linear_critical_speed(model, wrt, amplitude: float = 3e-3, speeds_kmh=(50.0, 600.0),
+                          settings: RunSettings | None = None, tol_kmh: float = 0.5) -> dict:
+    """The lowest speed (km/h) in ``speeds_kmh`` at which the quasi-linear model becomes unstable: a scan in
+    25 km/h steps, then bisection to ``tol_kmh``. ``vcr_lin`` is NaN with ``bound`` '>=' when it is stable
+    up to the upper speed, the lower speed with '<=' when already unstable there."""
+    lo, hi = speeds_kmh
+    grid = np.arange(lo, hi + 1e-9, 25.0)
+    scan = [least_damped(model, wrt, v * KMH, amplitude, settings) for v in grid]
+    re = np.array([s[0] for s in scan])
+    out = {"speeds_kmh": grid, "real_part": re, "frequency_Hz": np.array([s[1] for s in scan])}
+    unstable = np.flatnonzero(re > 0)
+    if unstable.size == 0:
+        return {**out, "vcr_lin": float(hi), "bound": ">=", "frequency_at_vcr_Hz": float("nan")}
+    j = unstable[0]
+    if j == 0:
+        return {**out, "vcr_lin": float(lo), "bound": "<=", "frequency_at_vcr_Hz": float(out["frequency_Hz"][0])}
+    a, b = grid[j - 1], grid[j]
+    fb = out["frequency_Hz"][j]
+    while b - a > tol_kmh:
+        m = 0.5 * (a + b)
+        r, f = least_damped(model, wrt, m * KMH, amplitude, settings)
+        if r > 0:
+            b, fb = m, f
+        else:
+            a = m
+    return {**out, "vcr_lin": float(0.5 * (a + b)), "bound": "=", "frequency_at_vcr_Hz": float(fb)}
+
+
+def constant_speed_check(model, wrt, from_kmh: float, hold_kmh: float, duration: float = 20.0,
+                         cs: CriticalSpeedSettings | None = None, settings: RunSettings | None = None) -> dict:
+    """Hunting or not at a constant speed: the deceleration run of :func:`critical_speed` is followed down to
+    ``from_kmh`` (on its limit cycle if it hunts there), then held at ``hold_kmh`` for ``duration`` s.
+    Returns the envelope's mean over the first and the last 2 s of the constant-speed part (m) and the run's
+    status."""
+    cs = cs or CriticalSpeedSettings()
+    base = settings or RunSettings()
+    rs = RunSettings(**{**base.__dict__, "output_hz": cs.output_hz})
+    V0 = cs.v0_kmh * KMH
+    x = model.bodies[:, 4]
+    length = (V0**2 - (from_kmh * KMH) ** 2) / (2 * -cs.accel) + hold_kmh * KMH * duration + (x.max() - x.min()) + 50
+    sim = Simulation(model, wrt, kick_track(length, cs.kick_amplitude_mm * 1e-3, cs.kick_start_m, cs.kick_length_m),
+                     V0, accel=cs.accel, settings=rs)
+    r = sim.run(duration=(from_kmh - cs.v0_kmh) * KMH / cs.accel, chunk_s=10.0)
+    if r.status != "ok":
+        return {"status": r.status, "reason": r.reason}
+    sim.rebase(hold_kmh * KMH)
+    r = sim.run(duration=duration, chunk_s=10.0)
+    env = hilbert_envelope(r.y_rel[:, 0])
+    n2 = int(2.0 * cs.output_hz)
+    # the first and last second of the record carry the FFT envelope's end effect: skip them
+    first = float(np.mean(env[int(cs.output_hz):int(cs.output_hz) + n2]))
+    last = float(np.mean(env[-int(cs.output_hz) - n2:-int(cs.output_hz)]))
+    return {"status": r.status, "reason": r.reason, "envelope_start": first, "envelope_end": last}

@@ -1,0 +1,67 @@
+"""The objective table (Module II's output): one row per profile — the baseline (sid −1) and every sample —
+with the design variables, the objectives, their feasibility flags and the status of the sample."""
+
+from __future__ import annotations
+
+import pandas as pd
+
+from wpfts.errors import InputError
+
+#: the objective columns in the paper's order (Eq. 22); those not computed yet are left out of the table
+OBJECTIVE_ORDER = ("wt", "wf", "fsu", "Q", "H", "fde", "eta", "vcr", "Nmv", "CCI", "RD")
+UNITS = {"alpha1": "1", "alpha2": "1", "wt": "J", "wf": "J", "fsu": "m", "Q": "N", "H": "N", "fde": "1",
+         "eta": "1", "vcr": "km/h", "Nmv": "1", "CCI": "1/mm", "RD": "m", "CCI_gauss": "1/mm", "vcr_lin": "km/h",
+         "wt_spin": "J", "wf_spin": "J", "Nmv_bogie1": "1", "Nmv_centre": "1", "Nmv_bogie2": "1"}
+
+
+def _pid_to_sid(pid: str) -> int:
+    return -1 if pid == "baseline" else int(pid[1:])
+
+
+def objective_table(profiles: pd.DataFrame, parts: dict[str, pd.DataFrame]) -> pd.DataFrame:
+    """Join the profile summary (sid, alpha1, alpha2, en15313_ok) with the per-profile objective rows
+    (``parts``: name → DataFrame with a ``pid`` column). ``status`` is 'ok' when every part completed, else
+    the first failure with its reason (a sample outside the limits is computed and stays 'ok': the
+    surrogate uses it); ``feasible`` = EN 15313 dimensions and EN 14363 limits met."""
+    need = {"sid", "alpha1", "alpha2", "en15313_ok"}
+    if not need <= set(profiles.columns):
+        raise InputError(f"profile summary: missing column(s) {sorted(need - set(profiles.columns))}")
+    t = profiles[["sid", "alpha1", "alpha2", "en15313_ok"]].copy()
+    for name, df in parts.items():
+        if "pid" not in df.columns:
+            raise InputError(f"objective part '{name}': no pid column")
+        d = df.copy()
+        d["sid"] = [_pid_to_sid(p) for p in d.pop("pid")]
+        missing = sorted(set(t.sid) - set(d.sid))
+        if missing:
+            raise InputError(f"objective part '{name}': no row for sample(s) {missing}")
+        t = t.merge(d, on="sid", how="left", validate="one_to_one")
+    status = []
+    for _, r in t.iterrows():
+        s = "ok"
+        if "status" in t.columns and r["status"] != "ok":
+            s = f"track run {r['status']}: {r.get('reason', '')}"
+        elif "vcr_status" in t.columns and r["vcr_status"] in ("derailed", "diverged"):
+            s = f"critical-speed run {r['vcr_status']}: {r.get('vcr_reason', '')}"
+        status.append(s)
+    t = t.drop(columns=[c for c in ("status", "reason") if c in t.columns])
+    t.insert(3, "status", status)
+    safety = t["safety_ok"].fillna(False).astype(bool) if "safety_ok" in t.columns else True
+    t.insert(4, "feasible", t["en15313_ok"].astype(bool) & safety)
+    objs = [c for c in OBJECTIVE_ORDER if c in t.columns]
+    rest = [c for c in t.columns if c not in objs and c not in ("sid", "alpha1", "alpha2", "status", "feasible")]
+    t = t[["sid", "alpha1", "alpha2", "status", "feasible", *objs, *rest]].sort_values("sid")
+    return t.reset_index(drop=True)
+
+
+def missing_objectives(table: pd.DataFrame) -> list[str]:
+    """The objectives of the paper not (yet) in the table."""
+    return [c for c in OBJECTIVE_ORDER if c not in table.columns]
+
+
+def table_units(table: pd.DataFrame, extra: dict[str, str] | None = None) -> dict[str, str]:
+    u = {**UNITS, **(extra or {})}
+    return {c: u[c] for c in table.columns if c in u}
+
+
+__all__ = ["objective_table", "missing_objectives", "table_units", "OBJECTIVE_ORDER"]

@@ -1,0 +1,88 @@
+"""Critical speed (paper Sect. 3.2.1.2, docs/model.md §16): the deceleration method's criterion against
+constant-speed runs, its edge cases, and the quasi-linear analysis against Klingel's wavelength."""
+
+import numpy as np
+import pytest
+
+from wpfts.assess.stability import (CriticalSpeedSettings, constant_speed_check, critical_speed, hilbert_envelope,
+                                    least_damped, linear_critical_speed)
+from wpfts.errors import InputError
+from wpfts.geometry.conicity import harmonic
+from wpfts.geometry.layout import track_geometry
+from wpfts.profiles import wheel_profile
+from wpfts.vehicle import _kernel as K
+from wpfts.vehicle.model import single_wheelset, vehicle_model, wheel_rail_table
+from wpfts.vehicle.simulate import RunSettings
+
+
+@pytest.fixture(scope="module")
+def wrt():
+    return wheel_rail_table(track_geometry(wheel_profile("S1002", 1e-4), "60E2", "1:40"))
+
+
+@pytest.fixture(scope="module")
+def model():
+    return vehicle_model()
+
+
+def test_hilbert_envelope_of_a_modulated_sine():
+    t = np.arange(20000) / 500.0
+    a = 1.0 + 0.5 * np.sin(2 * np.pi * 0.05 * t)
+    env = hilbert_envelope(a * np.sin(2 * np.pi * 5.0 * t))
+    inner = slice(1000, -1000)  # away from the record's ends
+    assert np.max(np.abs(env[inner] - a[inner])) < 0.01
+
+
+def test_critical_speed_matches_constant_speed_runs(model, wrt):
+    # start above the critical speed (shorter than from 400 km/h; the bench runs the paper's 400 km/h)
+    cs = CriticalSpeedSettings(v0_kmh=340.0)
+    r = critical_speed(model, wrt, cs)
+    assert r.status == "found" and r.bound == "="
+    assert cs.v_low_kmh < r.vcr_kmh < cs.v0_kmh
+    # the envelope is below the threshold from v_cr on and above it just before
+    i = np.searchsorted(-r.V, -r.vcr_kmh / 3.6)
+    assert np.all(r.envelope[i:-100] < 0.5e-3) and r.envelope[i - 5] >= 0.5e-3
+    # constant speed from the same hunting state: 5 km/h above v_cr it goes on, 5 km/h below it dies out
+    above = constant_speed_check(model, wrt, r.vcr_kmh + 5, r.vcr_kmh + 5, 20.0, cs)
+    below = constant_speed_check(model, wrt, r.vcr_kmh + 5, r.vcr_kmh - 5, 20.0, cs)
+    assert above["envelope_end"] > 2e-3 and above["envelope_end"] == pytest.approx(above["envelope_start"], rel=0.2)
+    assert below["envelope_end"] < 0.5e-3 and below["envelope_end"] < 0.2 * below["envelope_start"]
+
+
+def test_edge_cases_are_recorded(model, wrt):
+    stable = critical_speed(model, wrt, CriticalSpeedSettings(v0_kmh=200.0))
+    assert stable.status == "stable_at_v0" and stable.vcr_kmh == 200.0 and stable.bound == ">="
+    low = critical_speed(model, wrt, CriticalSpeedSettings(v0_kmh=400.0, v_low_kmh=385.0))
+    assert low.status == "hunting_at_v_low" and low.vcr_kmh == 385.0 and low.bound == "<="
+    assert low.V[-1] * 3.6 == pytest.approx(385.0, abs=0.5)
+    # a derailment bound inside the hunting amplitude (about 6.8 mm at 400 km/h): the run says derailed
+    d = critical_speed(model, wrt, CriticalSpeedSettings(v0_kmh=400.0), RunSettings(y_max=5e-3))
+    assert d.status == "derailed" and np.isnan(d.vcr_kmh) and "derailed" in d.reason
+
+
+def test_bad_settings_are_named():
+    with pytest.raises(InputError, match="accel < 0"):
+        CriticalSpeedSettings(accel=0.1).check()
+    with pytest.raises(InputError, match="unknown key"):
+        CriticalSpeedSettings.from_config({"v0": 400})
+
+
+def test_linearised_free_wheelset_has_klingels_wavelength(wrt):
+    """A free wheelset's kinematic mode in the quasi-linear model: f = V/L with L = 2π√(r0 b0/λe(A)), λe the
+    harmonic equivalent conicity at the linearisation amplitude A."""
+    ws = single_wheelset()
+    V = 5.0
+    for A in (1e-3, 2e-3, 3e-3):  # S1002/60E2: one patch per wheel up to the contact jump at ~3.5 mm
+        _, f = least_damped(ws, wrt, V, amplitude=A)
+        lam = float(harmonic(wrt.y, wrt.ctab[:, 0, 0, K.CT_R] - wrt.ctab[:, 1, 0, K.CT_R], [A])[0])
+        b0 = 0.5 * (wrt.ctab[wrt.y.size // 2, 0, 0, K.CT_ARM] + wrt.ctab[wrt.y.size // 2, 1, 0, K.CT_ARM])
+        L = 2 * np.pi * np.sqrt(wrt.r_ref * b0 / lam)
+        assert V / f == pytest.approx(L, rel=0.05)
+
+
+def test_linear_critical_speed_brackets_a_sign_change(model, wrt):
+    lin = linear_critical_speed(model, wrt)
+    assert lin["bound"] == "="
+    below, _ = least_damped(model, wrt, (lin["vcr_lin"] - 2) / 3.6)
+    above, _ = least_damped(model, wrt, (lin["vcr_lin"] + 2) / 3.6)
+    assert below < 0 < above
