@@ -46,7 +46,9 @@ PIDS = ["baseline"] + [f"s{s}" for s in SIDS]
 # the wheelset on the track, as every geometry-based rule sees it (mm, as in config)
 TRACK_PARAMS = track_params(config)
 # the vehicle keys a run at other than the design speed depends on (critical speed): not speed or length
-VEHICLE_MODEL = {k: config["vehicle"][k] for k in ("parameters", "dt_s", "contact_damping_kNs_per_m")}
+VEHICLE_MODEL = {
+    k: config["vehicle"][k] for k in ("parameters", "dt_s", "contact_damping_kNs_per_m")
+}
 
 
 def design_value(key):

@@ -98,6 +98,14 @@ def test_run_outputs(test_run):
                  "track"):
         assert (wd / "logs" / "test" / f"{rule}.log").is_file()
         assert (wd / "benchmarks" / "test" / f"{rule}.tsv").is_file()
+    table = pd.read_parquet(res / "objectives" / "table.parquet")
+    assert list(table.sid) == [-1, 0, 1, 2, 3] and (table.status == "ok").all()
+    for c in ("wt", "wf", "fsu", "Q", "H", "fde", "eta", "vcr", "Nmv", "CCI"):
+        assert table[c].notna().all(), c
+    assert (table.vcr_status == "found").all() and (table.Q > 0.9 * table.Q0).all()
+    assert (res / "objectives" / "table.csv").stat().st_size > 0
+    for sub, f in (("track", "baseline.png"), ("track", "s0_ydist.csv"), ("cci", "s1.png"), ("stability", "s2.png")):
+        assert (res / "objectives" / sub / f).stat().st_size > 0
     for pid in ("baseline", "s0"):
         assert (wd / "results" / "test" / "runs" / f"{pid}.png").is_file()
         with h5py.File(wd / "results" / "test" / "runs" / f"{pid}.h5", "r") as f:
@@ -121,7 +129,20 @@ def test_rail_change_reruns_geometry_only(test_run):
 def test_track_change_reruns_track_and_runs_only(test_run):
     wd, _ = test_run
     cfg = write_config(wd, **{"seeds.irregularities": 8})
-    assert planned(wd, cfg) == {"track": 1, "track_run": 5, "all": 1}
+    assert planned(wd, cfg) == {"track": 1, "track_run": 5, "track_objectives": 5, "cci": 5, "objective_table": 1,
+                                "all": 1}
+
+
+def test_critical_speed_change_reruns_no_track_run(test_run):
+    wd, _ = test_run
+    cfg = write_config(wd, **{"critical_speed.accel": -0.2})
+    assert planned(wd, cfg) == {"critical_speed": 5, "objective_table": 1, "all": 1}
+
+
+def test_objective_option_reruns_post_processing_only(test_run):
+    wd, _ = test_run
+    cfg = write_config(wd, **{"objectives.wear_include_spin": True})
+    assert planned(wd, cfg) == {"track_objectives": 5, "cci": 5, "objective_table": 1, "all": 1}
 
 
 def test_weight_change_reruns_nothing(test_run):
