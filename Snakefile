@@ -18,11 +18,14 @@ include: "rules/geometry.smk"
 include: "rules/track.smk"
 include: "rules/vehicle.smk"
 include: "rules/objectives.smk"
+include: "rules/optimise.smk"
 
 
 wildcard_constraints:
     sid=r"\d+",
-    pid=r"baseline|s\d+",
+    pid=r"baseline|s\d+|rec-[A-Za-z0-9_]+-R\d+",
+    rid=r"[A-Za-z0-9_]+-R\d+",
+    case=r"[A-Za-z0-9_]+",
 
 
 rule all:
@@ -37,3 +40,4 @@ rule all:
         track=f"{RES}/track/irregularities.h5",
         track_runs=expand(f"{RES}/runs/{{pid}}.h5", pid=PIDS),
         objective_table=f"{RES}/objectives/table.parquet",
+        report=f"{RES}/report.html",

@@ -1,4 +1,5 @@
-# A tiny case for CI and for trying the workflow: 4 samples, a short track. Same keys as config.yaml.
+# A tiny case for CI and for trying the workflow: 10 samples (the surrogate's minimum), a short track, the
+# deceleration run started at 340 km/h (above the test profiles' critical speeds). Same keys as config.yaml.
 run:
   name: test
 
@@ -26,7 +27,7 @@ contact:
   nu: 0.28
 
 critical_speed:               # the deceleration method (paper Sect. 3.2.1.2) and the linear analysis
-  v0_kmh: 400.0               # initial speed
+  v0_kmh: 340.0               # initial speed (the paper: 400; shorter for CI)
   accel: -0.1                 # m/s^2
   v_low_kmh: 100.0            # lowest speed simulated: still hunting there -> v_cr reported as <= v_low
   kick_amplitude_mm: 4.0      # lateral alignment excitation: one sine period of this amplitude
@@ -53,7 +54,7 @@ geometry:
   comparison_rails: [60E1, 60E2]
 
 design:
-  samples: 4
+  samples: 10
   file: null
   bounds:
     alpha1: [0.95, 1.05]

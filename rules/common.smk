@@ -2,6 +2,8 @@
 # Config reaches jobs only through `params:` (so that Snakemake's rerun triggers see it).
 from pathlib import Path
 
+import pandas as pd
+
 from snakemake.exceptions import WorkflowError
 
 from wpfts.errors import InputError
@@ -58,3 +60,40 @@ def design_value(key):
         return float(DESIGN.at[int(wildcards.sid), key])
 
     return get
+
+
+# ---- the optimisation's weight cases and, after the checkpoint `recommendations`, the recommended profiles
+CASES = list(config["weights"]["cases"])
+
+
+def recommended(wildcards):
+    """The recommendations table (after the checkpoint), indexed by rid."""
+    path = checkpoints.recommendations.get().output[0]
+    return pd.read_csv(path, comment="#").set_index("rid")
+
+
+def recommended_alpha(key):
+    def get(wildcards):
+        return float(recommended(wildcards).at[wildcards.rid, key])
+
+    return get
+
+
+def verification_inputs(wildcards):
+    rids = [f"rec-{r}" for r in recommended(wildcards).index]
+    return {
+        "recommendations": checkpoints.recommendations.get().output[0],
+        "profiles": expand(f"{RES}/profiles/{{pid}}.csv", pid=rids),
+        "track": expand(f"{RES}/objectives/track/{{pid}}.parquet", pid=rids),
+        "cci": expand(f"{RES}/objectives/cci/{{pid}}.parquet", pid=rids),
+        "stability": expand(f"{RES}/objectives/stability/{{pid}}.parquet", pid=rids),
+        "tables": expand(f"{RES}/geometry/{{pid}}.h5", pid=rids),
+    }
+
+
+def report_inputs(wildcards):
+    rids = [f"rec-{r}" for r in recommended(wildcards).index]
+    return {
+        "rec_profiles": expand(f"{RES}/profiles/{{pid}}.csv", pid=rids),
+        "rec_tables": expand(f"{RES}/geometry/{{pid}}.h5", pid=rids),
+    }

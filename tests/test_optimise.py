@@ -136,3 +136,15 @@ def test_recommend_on_an_objective_table(tmp_path, capsys):
     t.iloc[:25].assign(status="derailed").pipe(lambda x: x.to_csv(f, index=False))
     assert main(["recommend", "--table", str(f), "--weights", ",".join(["1"] * 11)]) == 2
     assert "usable samples" in capsys.readouterr().err
+
+
+def test_an_objective_not_computed_may_be_left_out_only_with_zero_weight():
+    rng = np.random.default_rng(3)
+    t = pd.DataFrame({"alpha1": rng.uniform(size=12), "alpha2": rng.uniform(size=12),
+                      **{c: rng.uniform(1, 2, 12) for c in OBJECTIVES if c != "RD"}})
+    o, det = weighted_objective(t, {"fde": 50, "vcr": 50})
+    assert "RD" not in det["objectives"] and o.shape == (12,)
+    full = t.assign(RD=rng.uniform(1, 2, 12))
+    assert np.allclose(weighted_objective(full, {"fde": 50, "vcr": 50})[0], o)
+    with pytest.raises(InputError, match="weighs RD, not in the objective table"):
+        weighted_objective(t, {"CCI": 50, "RD": 50})

@@ -20,6 +20,9 @@ pytestmark = pytest.mark.pipeline
 
 REPO = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
+#: targets up to the contact geometry (profiles, summary, tables, conicity): for the rerun tests that do not
+#: need the vehicle runs
+GEOMETRY = ("results/test/profiles/summary.csv", "results/test/geometry/conicity.csv")
 
 
 def smk(workdir, *args, check=True):
@@ -30,9 +33,9 @@ def smk(workdir, *args, check=True):
     return r
 
 
-def planned(workdir, config):
-    """Rule -> number of jobs a dry run would execute ({} when there is nothing to do)."""
-    r = smk(workdir, "-n", "--configfile", str(config))
+def planned(workdir, config, *targets):
+    """Rule -> number of jobs a dry run would execute ({} when there is nothing to do); default target all."""
+    r = smk(workdir, "-n", "--configfile", str(config), *targets)
     out = r.stdout + r.stderr
     if "Nothing to be done" in out:
         return {}
@@ -77,11 +80,11 @@ def test_run_outputs(test_run):
     wd, _ = test_run
     res = wd / "results" / "test"
     design = pd.read_csv(res / "design.csv", comment="#")
-    assert list(design.columns) == ["sid", "alpha1", "alpha2"] and len(design) == 4
+    assert list(design.columns) == ["sid", "alpha1", "alpha2"] and len(design) == 10
     summary = pd.read_csv(res / "profiles" / "summary.csv", comment="#")
-    assert list(summary.sid) == [-1, 0, 1, 2, 3]
+    assert list(summary.sid) == list(range(-1, 10))
     assert summary.loc[0, "Sd_mm"] == pytest.approx(32.5, abs=1e-4)
-    for sid in range(4):
+    for sid in range(10):
         assert (res / "profiles" / f"s{sid}.csv").is_file()
     for f in ("summary.csv", "summary.parquet", "overlay.png", "rsft_steps.png"):
         assert (res / "profiles" / f).stat().st_size > 0
@@ -92,17 +95,26 @@ def test_run_outputs(test_run):
     for f in ("irregularities.h5", "irregularities.png", "layout.csv", "layout.png"):
         assert (res / "track" / f).stat().st_size > 0
     con = pd.read_csv(res / "geometry" / "conicity.csv", comment="#")
-    assert list(con.pid) == ["baseline", "s0", "s1", "s2", "s3"] and con.conicity_3mm.notna().all()
+    assert list(con.pid) == ["baseline"] + [f"s{i}" for i in range(10)] and con.conicity_3mm.notna().all()
     assert (con.CCI_gauss_per_mm > 0).all()
     for rule in ("design", "baseline_profile", "profile_summary", "rsft_figure", "conicity_summary", "rail_comparison",
                  "track"):
         assert (wd / "logs" / "test" / f"{rule}.log").is_file()
         assert (wd / "benchmarks" / "test" / f"{rule}.tsv").is_file()
     table = pd.read_parquet(res / "objectives" / "table.parquet")
-    assert list(table.sid) == [-1, 0, 1, 2, 3] and (table.status == "ok").all()
+    assert list(table.sid) == list(range(-1, 10)) and (table.status == "ok").all()
     for c in ("wt", "wf", "fsu", "Q", "H", "fde", "eta", "vcr", "Nmv", "CCI"):
         assert table[c].notna().all(), c
-    assert (table.vcr_status == "found").all() and (table.Q > 0.9 * table.Q0).all()
+    # the test config starts the deceleration at 340 km/h: a profile stable there is reported as ">= 340"
+    assert table.vcr_status.isin(["found", "stable_at_v0"]).all() and (table.vcr_status == "found").any()
+    assert (table.vcr[table.vcr_status == "stable_at_v0"] == 340.0).all() and (table.Q > 0.9 * table.Q0).all()
+    # the optimisation: cases that weigh RD are not computable yet, the others recommend and are verified
+    ver = pd.read_parquet(res / "optimisation" / "verification.parquet")
+    recs = pd.read_csv(res / "optimisation" / "recommendations.csv", comment="#")
+    assert len(recs) >= 4 and sorted(ver.rid) == sorted(recs.rid) and (ver.status == "ok").all()
+    assert not recs.case.isin(["all_equal", "oor", "oor_shape_stability"]).any()
+    html = (res / "report.html").read_text()
+    assert "Baseline and recommended profiles" in html and html.count("data:image/png;base64") >= 8
     assert (res / "objectives" / "table.csv").stat().st_size > 0
     for sub, f in (("track", "baseline.png"), ("track", "s0_ydist.csv"), ("cci", "s1.png"), ("stability", "s2.png")):
         assert (res / "objectives" / sub / f).stat().st_size > 0
@@ -122,33 +134,35 @@ def test_rail_change_reruns_geometry_only(test_run):
     wd, _ = test_run
     cfg = write_config(wd, **{"rail.cant": "1:20"})
     jobs = planned(wd, cfg)
-    assert jobs.get("contact_table") == 5 and jobs.get("track_run") == 5
+    assert jobs.get("contact_table") == 11 and jobs.get("track_run") == 11
     assert "profile" not in jobs and "design" not in jobs and "track" not in jobs
 
 
 def test_track_change_reruns_track_and_runs_only(test_run):
     wd, _ = test_run
     cfg = write_config(wd, **{"seeds.irregularities": 8})
-    assert planned(wd, cfg) == {"track": 1, "track_run": 5, "track_objectives": 5, "cci": 5, "objective_table": 1,
-                                "all": 1}
+    # the optimisation re-runs on the new objectives (the recommended profiles' runs after its checkpoint)
+    assert planned(wd, cfg) == {"track": 1, "track_run": 11, "track_objectives": 11, "cci": 11, "objective_table": 1,
+                                "recommend": 7, "recommendations": 1, "verification": 1, "report": 1, "all": 1}
 
 
 def test_critical_speed_change_reruns_no_track_run(test_run):
     wd, _ = test_run
     cfg = write_config(wd, **{"critical_speed.accel": -0.2})
-    assert planned(wd, cfg) == {"critical_speed": 5, "objective_table": 1, "all": 1}
+    assert planned(wd, cfg) == {"critical_speed": 11, "objective_table": 1, "recommend": 7, "recommendations": 1, "verification": 1, "report": 1, "all": 1}
 
 
 def test_objective_option_reruns_post_processing_only(test_run):
     wd, _ = test_run
     cfg = write_config(wd, **{"objectives.wear_include_spin": True})
-    assert planned(wd, cfg) == {"track_objectives": 5, "cci": 5, "objective_table": 1, "all": 1}
+    assert planned(wd, cfg) == {"track_objectives": 11, "cci": 11, "objective_table": 1, "recommend": 7, "recommendations": 1, "verification": 1, "report": 1, "all": 1}
 
 
-def test_weight_change_reruns_nothing(test_run):
+def test_weight_change_reruns_no_sample_simulation(test_run):
+    # only the optimisation of the changed case (and, after the checkpoint, a recommendation that moved)
     wd, _ = test_run
-    cfg = write_config(wd, **{"weights.cases.oor_shape_stability": {"CCI": 70, "RD": 30}})
-    assert planned(wd, cfg) == {}
+    cfg = write_config(wd, **{"weights.cases.total_wear": {"w": 100, "fde": 10}})
+    assert planned(wd, cfg) == {"recommend": 1, "recommendations": 1, "verification": 1, "report": 1, "all": 1}
 
 
 def test_touch_without_change_reruns_nothing(test_run):
@@ -161,25 +175,25 @@ def test_baseline_content_change_reruns_profiles(tmp_path):
     base = tmp_path / "my_wheel.csv"
     write_profile(s1002(1e-4), base)
     cfg = write_config(tmp_path, **{"baseline.profile": str(base)})
-    smk(tmp_path, "--cores", "2", "--configfile", str(cfg))
-    assert planned(tmp_path, cfg) == {}
+    smk(tmp_path, "--cores", "2", "--configfile", str(cfg), *GEOMETRY)
+    assert planned(tmp_path, cfg, *GEOMETRY) == {}
     base.touch()  # same content, newer time: checksums say nothing changed
-    assert planned(tmp_path, cfg) == {}
+    assert planned(tmp_path, cfg, *GEOMETRY) == {}
     p = s1002(1e-4)
     changed = type(p)(p.y, p.z * 1.001, p.name, "test: S1002 heights scaled by 1.001")
     write_profile(changed, base)
-    jobs = planned(tmp_path, cfg)
-    assert jobs.get("baseline_profile") == 1 and jobs.get("profile") == 4 and jobs.get("profile_summary") == 1
-    assert jobs.get("contact_table") == 5 and "design" not in jobs
+    jobs = planned(tmp_path, cfg, *GEOMETRY)
+    assert jobs.get("baseline_profile") == 1 and jobs.get("profile") == 10 and jobs.get("profile_summary") == 1
+    assert jobs.get("contact_table") == 11 and "design" not in jobs
 
 
 def test_one_design_row_reruns_one_sample(tmp_path):
     d = tmp_path / "design.csv"
     d.write_text("sid,alpha1,alpha2\n0,1.0,1.0\n1,0.96,0.99\n2,1.04,1.01\n")
     cfg = write_config(tmp_path, **{"design.file": str(d)})
-    smk(tmp_path, "--cores", "2", "--configfile", str(cfg))
+    smk(tmp_path, "--cores", "2", "--configfile", str(cfg), *GEOMETRY)
     d.write_text("sid,alpha1,alpha2\n0,1.0,1.0\n1,0.97,0.99\n2,1.04,1.01\n")
-    jobs = planned(tmp_path, cfg)
+    jobs = planned(tmp_path, cfg, *GEOMETRY)
     assert jobs.get("profile") == 1 and jobs.get("design") == 1 and "baseline_profile" not in jobs
     assert jobs.get("contact_table") == 1  # only the changed sample's geometry
 
@@ -187,10 +201,10 @@ def test_one_design_row_reruns_one_sample(tmp_path):
 def test_interrupted_run_continues(tmp_path):
     cfg = write_config(tmp_path)
     smk(tmp_path, "results/test/profiles/s0.csv", "results/test/profiles/s1.csv", "--cores", "1", "--configfile", str(cfg))
-    jobs = planned(tmp_path, cfg)
-    assert jobs.get("profile") == 2  # s2 and s3 only
-    smk(tmp_path, "--cores", "2", "--configfile", str(cfg))
-    assert planned(tmp_path, cfg) == {}
+    jobs = planned(tmp_path, cfg, *GEOMETRY)
+    assert jobs.get("profile") == 8  # s2 … s9 only
+    smk(tmp_path, "--cores", "2", "--configfile", str(cfg), *GEOMETRY)
+    assert planned(tmp_path, cfg, *GEOMETRY) == {}
 
 
 @pytest.mark.parametrize(

@@ -163,7 +163,7 @@ def _cmd_recommend(args) -> int:
         raise InputError(f"--bounds '{args.bounds}': four numbers a1_lo,a1_hi,a2_lo,a2_hi")
     res = recommend_profiles(table, case, {"alpha1": b[:2], "alpha2": b[2:]}, args.seed)
     if args.json:
-        print(json.dumps({"case": label, **res}))
+        print(json.dumps({"case": label, **{k: v for k, v in res.items() if not k.startswith("_")}}))
         return 0
     print(f"weight case {label}: {res['samples']} samples, surrogate LOO RMSE {res['loo_rmse']:.4g}")
     for r in res["recommendations"]:

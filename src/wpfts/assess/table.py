@@ -8,10 +8,11 @@ import pandas as pd
 from wpfts.errors import InputError
 
 #: the objective columns in the paper's order (Eq. 22); those not computed yet are left out of the table
+DIMENSIONS = ("Sh_mm", "Sd_mm", "qR_mm")
 OBJECTIVE_ORDER = ("wt", "wf", "fsu", "Q", "H", "fde", "eta", "vcr", "Nmv", "CCI", "RD")
 UNITS = {"alpha1": "1", "alpha2": "1", "wt": "J", "wf": "J", "fsu": "m", "Q": "N", "H": "N", "fde": "1",
          "eta": "1", "vcr": "km/h", "Nmv": "1", "CCI": "1/mm", "RD": "m", "CCI_gauss": "1/mm", "vcr_lin": "km/h",
-         "wt_spin": "J", "wf_spin": "J", "Nmv_bogie1": "1", "Nmv_centre": "1", "Nmv_bogie2": "1"}
+         "Sh_mm": "mm", "Sd_mm": "mm", "qR_mm": "mm", "wt_spin": "J", "wf_spin": "J", "Nmv_bogie1": "1", "Nmv_centre": "1", "Nmv_bogie2": "1"}
 
 
 def _pid_to_sid(pid: str) -> int:
@@ -26,7 +27,7 @@ def objective_table(profiles: pd.DataFrame, parts: dict[str, pd.DataFrame]) -> p
     need = {"sid", "alpha1", "alpha2", "en15313_ok"}
     if not need <= set(profiles.columns):
         raise InputError(f"profile summary: missing column(s) {sorted(need - set(profiles.columns))}")
-    t = profiles[["sid", "alpha1", "alpha2", "en15313_ok"]].copy()
+    t = profiles[["sid", "alpha1", "alpha2", *[c for c in DIMENSIONS if c in profiles.columns], "en15313_ok"]].copy()
     for name, df in parts.items():
         if "pid" not in df.columns:
             raise InputError(f"objective part '{name}': no pid column")

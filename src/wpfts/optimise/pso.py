@@ -53,14 +53,27 @@ class Recommendation:
     grid_value: float
 
 
-def recommend(f, lower, upper, seed: int, grid: int = 401, tol: float = 0.05) -> list[Recommendation]:
-    """Recommendations of the surrogate f over the box: one per separate optimal region (see module doc)."""
+def recommend(f, lower, upper, seed: int, grid: int = 401, tol: float = 0.05, feasible=None) -> list[Recommendation]:
+    """Recommendations of the surrogate f over the box: one per separate optimal region (see module doc).
+
+    ``feasible`` (vectorised like f, returning booleans): recommendations only where it holds; the grid's
+    infeasible points leave the regions and the swarm sees them as +inf. No feasible grid point: none."""
     lower, upper = np.asarray(lower, float), np.asarray(upper, float)
     a1 = np.linspace(lower[0], upper[0], grid)
     a2 = np.linspace(lower[1], upper[1], grid)
     G1, G2 = np.meshgrid(a1, a2, indexing="ij")
-    Z = f(np.column_stack([G1.ravel(), G2.ravel()])).reshape(grid, grid)
-    zmin, zmax = Z.min(), Z.max()
+    P = np.column_stack([G1.ravel(), G2.ravel()])
+    Z = f(P).reshape(grid, grid)
+    if feasible is not None:
+        Z = np.where(np.asarray(feasible(P), bool).reshape(grid, grid), Z, np.inf)
+        f0 = f
+
+        def f(x):
+            return np.where(np.asarray(feasible(x), bool), f0(x), np.inf)
+
+        if not np.isfinite(Z).any():
+            return []
+    zmin, zmax = Z.min(), Z[np.isfinite(Z)].max()
     level = zmin + tol * (zmax - zmin)
     labels, n = ndimage.label(Z <= level)
     recs = []

@@ -9,7 +9,7 @@ import pandas as pd
 from wpfts.errors import InputError
 from wpfts.optimise.pso import recommend
 from wpfts.optimise.rbf import MIN_SAMPLES, fit_rbf
-from wpfts.optimise.weights import OBJECTIVES, objective_columns, weighted_objective
+from wpfts.optimise.weights import OBJECTIVES, weighted_objective
 
 
 def usable_samples(table: pd.DataFrame) -> pd.DataFrame:
@@ -25,22 +25,65 @@ def usable_samples(table: pd.DataFrame) -> pd.DataFrame:
     return t.reset_index(drop=True)
 
 
-def recommend_profiles(table: pd.DataFrame, case: dict, bounds: dict, seed: int) -> dict:
-    """Recommendations for one weight case: surrogate LOO error, adaptive weights, (α1, α2) and predictions."""
+#: constrained quantities: objective-table column -> (limit column or config limits key, lower/upper)
+EN15313 = ("Sh_mm", "Sd_mm", "qR_mm")
+EN14363 = ("Q", "H", "fde", "eta")
+
+
+def feasibility(table: pd.DataFrame, bounds: dict, en15313_limits: dict | None):
+    """A predicate over design points: the RBF surrogates of the EN 15313 dimensions (within
+    ``en15313_limits``, {name: [lo, hi]} with None for no limit) and of the EN 14363 quantities (below the
+    limit columns ``Q_limit`` …) all satisfied. Returns (predicate, description of the constraints used)."""
+    A = table[["alpha1", "alpha2"]].to_numpy(float)
+    cons, text = [], []
+    for c in EN15313:
+        if en15313_limits and c in table.columns and c in en15313_limits:
+            lo, hi = en15313_limits[c]
+            cons.append((fit_rbf(A, table[c].to_numpy(float), bounds), lo, hi))
+            text.append(f"{c} in [{lo}, {hi}]")
+    for c in EN14363:
+        lim = f"{c}_limit"
+        if c in table.columns and lim in table.columns:
+            hi = float(table[lim].iloc[0])
+            cons.append((fit_rbf(A, table[c].to_numpy(float), bounds), None, hi))
+            text.append(f"{c} < {hi:.6g}")
+
+    def ok(P):
+        good = np.ones(np.atleast_2d(P).shape[0], bool)
+        for net, lo, hi in cons:
+            v = net(P)
+            if lo is not None:
+                good &= v >= lo
+            if hi is not None:
+                good &= v <= hi
+        return good
+
+    return ok, text
+
+
+def recommend_profiles(table: pd.DataFrame, case: dict, bounds: dict, seed: int,
+                       en15313_limits: dict | None = None, feasible_only: bool = True) -> dict:
+    """Recommendations for one weight case: surrogate LOO error, adaptive weights, (α1, α2) and predictions.
+    With ``feasible_only`` the recommendations come from the region where the surrogates of the EN 15313
+    dimensions and EN 14363 quantities meet their limits (those the table has)."""
     t = usable_samples(table)
     o, det = weighted_objective(t, case)
     A = t[["alpha1", "alpha2"]].to_numpy(float)
     net = fit_rbf(A, o, bounds)
     lower = [bounds["alpha1"][0], bounds["alpha2"][0]]
     upper = [bounds["alpha1"][1], bounds["alpha2"][1]]
-    recs = recommend(net, lower, upper, seed)
+    ok, constraints = feasibility(t, bounds, en15313_limits) if feasible_only else (None, [])
+    recs = recommend(net, lower, upper, seed, feasible=ok)
     present = [c for c in OBJECTIVES if c in t.columns]
     per_obj = {c: fit_rbf(A, t[c].to_numpy(float), bounds) for c in present}
     out = []
     for r in recs:
         pt = np.array([[r.alpha1, r.alpha2]])
         out.append({"alpha1": r.alpha1, "alpha2": r.alpha2, "predicted_o": r.predicted, "region": r.region,
-                    "predicted": {c: float(net_c(pt)[0]) for c, net_c in per_obj.items()}})
-    return {"objectives": list(objective_columns(case)), "w_adaptive": det["w_adaptive"],
+                    # every objective is >= 0 by definition: a surrogate that undershoots is clipped at 0
+                    "predicted": {c: max(0.0, float(net_c(pt)[0])) for c, net_c in per_obj.items()}})
+    return {"objectives": list(det["objectives"]), "w_adaptive": det["w_adaptive"],
             "w_manual": det["w_manual"], "loo_rmse": net.loo_rmse, "samples": len(t),
-            "loo_rmse_per_objective": {c: n.loo_rmse for c, n in per_obj.items()}, "recommendations": out}
+            "o_samples": o.tolist(), "constraints": constraints,
+            "loo_rmse_per_objective": {c: n.loo_rmse for c, n in per_obj.items()}, "recommendations": out,
+            "_surrogate": net, "_feasible": ok}

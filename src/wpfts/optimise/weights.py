@@ -104,9 +104,18 @@ def normalised(M: np.ndarray, cols) -> np.ndarray:
 
 
 def weighted_objective(table: pd.DataFrame, case: dict) -> tuple[np.ndarray, dict]:
-    """Eq. (18) for every sample; returns (o, details with the adaptive and manual weights)."""
-    cols = objective_columns(case)
-    wm = weight_vector(case)
+    """Eq. (18) for every sample; returns (o, details with the adaptive and manual weights).
+
+    An objective the table does not have is left out when the case gives it weight 0 (its term is zero
+    either way); one the case weighs must be there."""
+    cols_all, wm_all = objective_columns(case), weight_vector(case)
+    have = [c in table.columns or (c == "w" and {"wt", "wf"} <= set(table.columns)) for c in cols_all]
+    absent = [c for c, w, h in zip(cols_all, wm_all, have) if w > 0 and not h]
+    if absent:
+        raise InputError(f"weight case {case}: weighs {', '.join(absent)}, not in the objective table "
+                         "(not computed)")
+    cols = tuple(c for c, h in zip(cols_all, have) if h)
+    wm = np.array([w for w, h in zip(wm_all, have) if h])
     M = objective_matrix(table, cols)
     wa = adaptive_weights(M)
     o = normalised(M, cols) @ (wa * wm)

@@ -1,0 +1,100 @@
+# Modules III and IV: weights, RBF surrogate and PSO per weight case; the recommended profiles simulated by
+# the same per-profile rules as the samples (verification); the report.
+
+
+rule recommend:
+    input:
+        table=f"{RES}/objectives/table.parquet",
+    output:
+        json=f"{RES}/optimisation/{{case}}.json",
+        figure=f"{RES}/optimisation/{{case}}.png",
+    log:
+        f"{LOGS}/recommend/{{case}}.log",
+    benchmark:
+        f"{BENCH}/recommend/{{case}}.tsv"
+    conda:
+        "../envs/wpfts.yaml"
+    params:
+        case=lambda wc: config["weights"]["cases"][wc.case],
+        bounds=config["design"]["bounds"],
+        seed=config["seeds"]["pso"],
+        limits=config["profiles"]["en15313_limits"],
+    script:
+        "../scripts/recommend.py"
+
+
+checkpoint recommendations:
+    input:
+        expand(f"{RES}/optimisation/{{case}}.json", case=CASES),
+    output:
+        f"{RES}/optimisation/recommendations.csv",
+    log:
+        f"{LOGS}/recommendations.log",
+    conda:
+        "../envs/wpfts.yaml"
+    script:
+        "../scripts/recommendations.py"
+
+
+rule recommended_profile:
+    input:
+        baseline=f"{RES}/profiles/baseline.csv",
+    output:
+        f"{RES}/profiles/rec-{{rid}}.csv",
+    log:
+        f"{LOGS}/profile/rec-{{rid}}.log",
+    conda:
+        "../envs/wpfts.yaml"
+    params:
+        alpha1=recommended_alpha("alpha1"),
+        alpha2=recommended_alpha("alpha2"),
+        step_mm=config["baseline"]["step_mm"],
+    script:
+        "../scripts/recommended_profile.py"
+
+
+rule verification:
+    input:
+        unpack(verification_inputs),
+    output:
+        table=f"{RES}/optimisation/verification.parquet",
+        long=f"{RES}/optimisation/verification.csv",
+    log:
+        f"{LOGS}/verification.log",
+    conda:
+        "../envs/wpfts.yaml"
+    params:
+        limits=config["profiles"]["en15313_limits"],
+    script:
+        "../scripts/verification.py"
+
+
+rule report:
+    input:
+        unpack(report_inputs),
+        table=f"{RES}/objectives/table.parquet",
+        verification=f"{RES}/optimisation/verification.parquet",
+        cases=expand(f"{RES}/optimisation/{{case}}.json", case=CASES),
+        case_figures=expand(f"{RES}/optimisation/{{case}}.png", case=CASES),
+        baseline=f"{RES}/profiles/baseline.csv",
+        baseline_table=f"{RES}/geometry/baseline.h5",
+        baseline_figures=[
+            f"{RES}/runs/baseline.png",
+            f"{RES}/objectives/track/baseline.png",
+            f"{RES}/objectives/cci/baseline.png",
+            f"{RES}/objectives/stability/baseline.png",
+            f"{RES}/geometry/conicity.png",
+            f"{RES}/profiles/overlay.png",
+        ],
+    output:
+        html=f"{RES}/report.html",
+    log:
+        f"{LOGS}/report.log",
+    conda:
+        "../envs/wpfts.yaml"
+    params:
+        run=RUN,
+        baseline=config["baseline"]["profile"],
+        rail=f"{config['rail']['profile']} {config['rail']['cant']}",
+    script:
+        "../scripts/report.py"

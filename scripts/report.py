@@ -1,0 +1,106 @@
+"""Rule report: one standalone HTML page (figures embedded) with the objective table, every weight case's
+response and recommendations, predicted against simulated objectives, the recommended profiles and their
+conicity against the baseline (a table like the paper's Table 2)."""
+
+import base64
+import html
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from _helpers import run
+
+from wpfts.assess.table import OBJECTIVE_ORDER
+from wpfts.files import atomic_path
+from wpfts.geometry.conicity import CURVE_AMPLITUDES, annex_b
+from wpfts.geometry.contact import read_table_h5
+from wpfts.profiles import read_profile
+from wpfts.report.optimise import plot_recommended
+from wpfts.tables import read_parquet
+
+UNIT_SCALE = {"wt": (1e-3, "kJ"), "wf": (1e-3, "kJ"), "fsu": (1, "m"), "Q": (1e-3, "kN"), "H": (1e-3, "kN"),
+              "fde": (1, "–"), "eta": (1, "–"), "vcr": (1, "km/h"), "Nmv": (1, "–"), "CCI": (1, "1/mm"),
+              "RD": (1e6, "µm")}
+
+
+def _img(path, width=760):
+    data = base64.b64encode(Path(path).read_bytes()).decode()
+    return f'<img src="data:image/png;base64,{data}" style="max-width:{width}px;width:100%">'
+
+
+def _fmt(v, c):
+    if v is None or (isinstance(v, float) and not np.isfinite(v)):
+        return "–"
+    k, _ = UNIT_SCALE.get(c, (1, ""))
+    return f"{v * k:.4g}"
+
+
+def _table(df: pd.DataFrame) -> str:
+    return df.to_html(index=False, border=0, classes="t", float_format=lambda v: f"{v:.4g}", na_rep="–")
+
+
+def main(snakemake, log):
+    inp = snakemake.input
+    table, units = read_parquet(inp.table)
+    objs = [c for c in OBJECTIVE_ORDER if c in table.columns]
+    missing = [c for c in OBJECTIVE_ORDER if c not in table.columns]
+    ver = read_parquet(inp.verification)[0]
+    base = table[table.sid == -1].iloc[0]
+    parts = ["<html><head><meta charset='utf-8'><title>WPFTS-open report</title><style>"
+             "body{font-family:sans-serif;max-width:1100px;margin:auto} table.t{border-collapse:collapse;font-size:12px}"
+             "table.t td,table.t th{padding:2px 6px;border-bottom:1px solid #ddd;text-align:right}</style></head><body>",
+             f"<h1>WPFTS-open: {html.escape(snakemake.params.run)}</h1>",
+             f"<p>Baseline {html.escape(snakemake.params.baseline)} on {html.escape(snakemake.params.rail)}; "
+             f"{int((table.sid >= 0).sum())} samples, {int(((table.sid >= 0) & (table.status == 'ok')).sum())} "
+             f"computed, {int(((table.sid >= 0) & table.feasible).sum())} feasible (EN 15313 dimensions and "
+             "EN 14363 limits). Every number below comes from the project's models; "
+             "predictions are the RBF surrogate's.</p>"]
+    if missing:
+        parts.append(f"<p><b>Not computed yet:</b> {', '.join(missing)} — weight cases that weigh them are "
+                     "reported as not computable.</p>")
+    # Table 2: baseline and each recommendation, simulated (predicted)
+    rows = [{"profile": "baseline", "α1": "", "α2": "", **{f"{c} [{UNIT_SCALE[c][1]}]": _fmt(base[c], c) for c in objs},
+             "feasible": bool(base.feasible)}]
+    for _, r in ver.iterrows():
+        rows.append({"profile": r.rid, "α1": f"{r.alpha1:.4f}", "α2": f"{r.alpha2:.4f}",
+                     **{f"{c} [{UNIT_SCALE[c][1]}]": f"{_fmt(r[c], c)} ({_fmt(r.get('pred_' + c), c)})" for c in objs},
+                     "feasible": bool(r.feasible)})
+    parts += ["<h2>Baseline and recommended profiles (simulated; in brackets the surrogate's prediction)</h2>",
+              _table(pd.DataFrame(rows))]
+    # recommended profiles and conicity
+    prof = {Path(p).stem: read_profile(p) for p in inp.rec_profiles}
+    curves = {}
+    for p in [inp.baseline_table, *inp.rec_tables]:
+        t = read_table_h5(p)
+        curves[Path(p).stem] = (CURVE_AMPLITUDES, annex_b(t.y, t["dr"], CURVE_AMPLITUDES))
+    fig = Path(snakemake.output.html).parent / "report_profiles.png"
+    plot_recommended(read_profile(inp.baseline), prof, curves, fig)
+    parts += ["<h2>Recommended profiles and their equivalent conicity</h2>", _img(fig)]
+    # weight cases
+    parts.append("<h2>Weight cases</h2>")
+    for jpath, fpath in zip(inp.cases, inp.case_figures):
+        d = json.loads(Path(jpath).read_text())
+        parts.append(f"<h3>{html.escape(d['case'])}: {html.escape(json.dumps(d['weights']))}</h3>")
+        if d["status"] == "not computable":
+            parts.append(f"<p>Not computable: {html.escape(d['reason'])}</p>")
+            continue
+        wa = ", ".join(f"{k} {v:.3g}" for k, v in d["w_adaptive"].items() if d["w_manual"].get(k, 0) > 0)
+        parts.append(f"<p>{d['samples']} samples; surrogate leave-one-out RMSE {d['loo_rmse']:.3g} (o); adaptive "
+                     f"weights of the weighted objectives: {wa}; constraints: "
+                     f"{html.escape('; '.join(d.get('constraints', [])) or 'none')}; status {d['status']}.</p>")
+        parts.append(_img(fpath, 560))
+        v = ver[ver.case == d["case"]]
+        if len(v):
+            cols = ["rid", "alpha1", "alpha2", *[x for c in objs for x in (f"pred_{c}", c)], "feasible"]
+            parts.append(_table(v[[c for c in cols if c in v.columns]]))
+    parts += ["<h2>Baseline runs</h2>", *[_img(p) for p in inp.baseline_figures],
+              "<h2>Objective table (all profiles)</h2>",
+              f"<p>Units: {html.escape(', '.join(f'{k} [{u}]' for k, u in units.items()))}</p>",
+              _table(table[["sid", "alpha1", "alpha2", "status", "feasible", *objs]]), "</body></html>"]
+    with atomic_path(snakemake.output.html) as tmp:
+        tmp.write_text("\n".join(parts))
+    log.info("report with %d cases, %d recommendations", len(inp.cases), len(ver))
+
+
+run(snakemake, main)  # noqa: F821
