@@ -101,6 +101,7 @@ track:
 weights:
   # manual weight vectors W_m of Sect. 4, by objective; objectives not named weigh 0.
   # 'w' is the total wear index wt + wf (Eqs. 25-26).
+  pareto: [vcr, fde]         # two objectives whose surrogate Pareto front is shown with the recommendations
   cases:
     all_equal: {wt: 1, wf: 1, fsu: 1, Q: 1, H: 1, fde: 1, eta: 1, vcr: 1, Nmv: 1, CCI: 1, RD: 1}
     shape_stability: {wt: 25, wf: 25, CCI: 50}

@@ -227,3 +227,9 @@ properties:
         default: {}
         propertyNames: {pattern: "^[A-Za-z0-9_]+$"}
         additionalProperties: {$ref: "#/definitions/weight_case"}
+      pareto:
+        type: array
+        items: {enum: [wt, wf, fsu, Q, H, fde, eta, vcr, Nmv, CCI, RD]}
+        minItems: 2
+        maxItems: 2
+        default: [vcr, fde]

@@ -93,6 +93,7 @@ track:
     wavelengths_m: [2.0, 200.0]
 
 weights:
+  pareto: [vcr, fde]         # two objectives whose surrogate Pareto front is shown with the recommendations
   cases:
     all_equal: {wt: 1, wf: 1, fsu: 1, Q: 1, H: 1, fde: 1, eta: 1, vcr: 1, Nmv: 1, CCI: 1, RD: 1}
     oor_shape_stability: {CCI: 50, RD: 50}

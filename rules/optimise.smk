@@ -74,6 +74,7 @@ rule report:
         unpack(report_inputs),
         table=f"{RES}/objectives/table.parquet",
         verification=f"{RES}/optimisation/verification.parquet",
+        pareto=f"{RES}/optimisation/pareto.png",
         cases=expand(f"{RES}/optimisation/{{case}}.json", case=CASES),
         case_figures=expand(f"{RES}/optimisation/{{case}}.png", case=CASES),
         baseline=f"{RES}/profiles/baseline.csv",
@@ -96,5 +97,25 @@ rule report:
         run=RUN,
         baseline=config["baseline"]["profile"],
         rail=f"{config['rail']['profile']} {config['rail']['cant']}",
+        pareto=config["weights"]["pareto"],
     script:
         "../scripts/report.py"
+
+
+rule pareto:
+    input:
+        table=f"{RES}/objectives/table.parquet",
+        verification=f"{RES}/optimisation/verification.parquet",
+    output:
+        table=f"{RES}/optimisation/pareto.csv",
+        figure=f"{RES}/optimisation/pareto.png",
+    log:
+        f"{LOGS}/pareto.log",
+    conda:
+        "../envs/wpfts.yaml"
+    params:
+        pair=config["weights"]["pareto"],
+        bounds=config["design"]["bounds"],
+        limits=config["profiles"]["en15313_limits"],
+    script:
+        "../scripts/pareto.py"

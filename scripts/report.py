@@ -77,6 +77,7 @@ def main(snakemake, log):
     fig = Path(snakemake.output.html).parent / "report_profiles.png"
     plot_recommended(read_profile(inp.baseline), prof, curves, fig)
     parts += ["<h2>Recommended profiles and their equivalent conicity</h2>", _img(fig)]
+    parts += [f"<h2>Pareto front {' – '.join(snakemake.params.pareto)} and the recommendations</h2>", _img(inp.pareto, 560)]
     # weight cases
     parts.append("<h2>Weight cases</h2>")
     for jpath, fpath in zip(inp.cases, inp.case_figures):

@@ -34,3 +34,30 @@ def test_bad_input_exit_code(tmp_path, capsys):
 def test_installed_entry_point_help():
     r = subprocess.run([sys.executable, "-m", "wpfts.cli", "--help"], capture_output=True, text=True, check=True)
     assert "profile" in r.stdout and "dimensions" in r.stdout
+
+
+def _short_config(tmp_path):
+    import yaml
+    from pathlib import Path
+
+    cfg = yaml.safe_load((Path(__file__).parents[1] / "config" / "test.yaml").read_text())
+    cfg["vehicle"]["length_km"] = 0.6
+    cfg["critical_speed"]["v0_kmh"] = 200.0  # below S1002/60E2's critical speed: ends soon, ">= 200"
+    f = tmp_path / "short.yaml"
+    f.write_text(yaml.safe_dump(cfg))
+    return f
+
+
+def test_simulate_and_evaluate(tmp_path, capsys):
+    cfg = _short_config(tmp_path)
+    assert main(["simulate", "--wheel", "S1002", "--config", str(cfg), "--out", str(tmp_path / "r.h5")]) == 0
+    assert "real-time factor" in capsys.readouterr().out
+    out = tmp_path / "o.json"
+    assert main(["evaluate", "--wheel", "S1002", "--config", str(cfg), "--out", str(out)]) == 0
+    d = json.loads(out.read_text())
+    assert list(d["objectives"]) == ["wt", "wf", "fsu", "Q", "H", "fde", "eta", "vcr", "Nmv", "CCI", "RD"]
+    assert set(d["units"]) == set(d["objectives"]) and d["units"]["vcr"] == "km/h"
+    assert d["objectives"]["Q"] > 54e3 and d["objectives"]["vcr"] == 200.0 and d["details"]["vcr_bound"] == ">="
+    assert d["objectives"]["RD"] is None and d["status"] == "incomplete: RD not computed"
+    assert main(["evaluate", "--wheel", "S1002", "--config", str(cfg), "--out", str(tmp_path / "o.txt")]) == 2
+    assert "JSON" in capsys.readouterr().err

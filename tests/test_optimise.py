@@ -148,3 +148,39 @@ def test_an_objective_not_computed_may_be_left_out_only_with_zero_weight():
     assert np.allclose(weighted_objective(full, {"fde": 50, "vcr": 50})[0], o)
     with pytest.raises(InputError, match="weighs RD, not in the objective table"):
         weighted_objective(t, {"CCI": 50, "RD": 50})
+
+
+def test_recommendations_stay_in_the_feasible_region():
+    from wpfts.optimise.recommend import recommend_profiles
+
+    t = synthetic_table(40)
+    u = (t.alpha1 - 0.95) / 0.1
+    t["Sd_mm"] = 30.0 + 5.0 * u  # linear in α1: Sd <= 33 mm means u <= 0.6 … the optimum (u = 0.3) is inside
+    free = recommend_profiles(t, {"wt": 1}, BOUNDS, seed=2, en15313_limits={"Sd_mm": [22.0, 33.0]})
+    assert free["recommendations"][0]["alpha1"] == pytest.approx(0.98, abs=2e-3)
+    t["Sd_mm"] = 32.0 + 5.0 * u  # now Sd <= 33 mm means u <= 0.2: the optimum moves onto that boundary
+    cut = recommend_profiles(t, {"wt": 1}, BOUNDS, seed=2, en15313_limits={"Sd_mm": [22.0, 33.0]})
+    best = cut["recommendations"][0]
+    assert best["alpha1"] <= 0.95 + 0.1 * 0.2 + 1e-3 and best["alpha1"] == pytest.approx(0.97, abs=2e-3)
+    assert cut["constraints"] == ["Sd_mm in [22.0, 33.0]"]
+    t["Sd_mm"] = 40.0  # nowhere feasible: no recommendation
+    assert recommend_profiles(t, {"wt": 1}, BOUNDS, seed=2, en15313_limits={"Sd_mm": [22.0, 33.0]})[
+        "recommendations"] == []
+
+
+def test_pareto_front_of_two_conflicting_objectives():
+    from wpfts.optimise.recommend import pareto_front
+
+    t = synthetic_table(40)
+    u = (t.alpha1 - 0.95) / 0.1
+    t["fde"] = 0.1 + 0.2 * u  # smaller with small α1
+    t["vcr"] = 300.0 + 100.0 * u  # larger with large α1: the two conflict along α1, α2 does not matter
+    f = pareto_front(t, ("vcr", "fde"), BOUNDS)
+    assert len(f) > 10
+    # non-dominated: along the front vcr rises while fde rises
+    assert np.all(np.diff(f.vcr.to_numpy()) < 0) or np.all(np.diff(f.vcr.to_numpy()) > 0)
+    v = f.sort_values("vcr")
+    assert np.all(np.diff(v.fde.to_numpy()) >= -1e-9)
+    assert f.vcr.max() == pytest.approx(400.0, abs=3.0) and f.fde.min() == pytest.approx(0.1, abs=0.01)
+    with pytest.raises(InputError, match="'RD' is not in the objective table"):
+        pareto_front(t.drop(columns="RD"), ("RD", "fde"), BOUNDS)

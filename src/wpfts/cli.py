@@ -161,11 +161,17 @@ def _cmd_recommend(args) -> int:
     b = [float(v) for v in args.bounds.split(",")]
     if len(b) != 4:
         raise InputError(f"--bounds '{args.bounds}': four numbers a1_lo,a1_hi,a2_lo,a2_hi")
-    res = recommend_profiles(table, case, {"alpha1": b[:2], "alpha2": b[2:]}, args.seed)
+    limits = None
+    if Path(args.config).is_file():  # the EN 15313 limits of the config bound the recommendations
+        limits = (yaml.safe_load(Path(args.config).read_text()) or {}).get("profiles", {}).get("en15313_limits")
+    res = recommend_profiles(table, case, {"alpha1": b[:2], "alpha2": b[2:]}, args.seed, limits)
     if args.json:
         print(json.dumps({"case": label, **{k: v for k, v in res.items() if not k.startswith("_")}}))
         return 0
-    print(f"weight case {label}: {res['samples']} samples, surrogate LOO RMSE {res['loo_rmse']:.4g}")
+    print(f"weight case {label}: {res['samples']} samples, surrogate LOO RMSE {res['loo_rmse']:.4g}; constraints: "
+          f"{'; '.join(res['constraints']) or 'none'}")
+    if not res["recommendations"]:
+        print("  no recommendation: no point of the design space is predicted feasible")
     for r in res["recommendations"]:
         pred = ", ".join(f"{k}={v:.4g}" for k, v in r["predicted"].items())
         print(f"  region {r['region']}: alpha1 = {r['alpha1']:.5f}, alpha2 = {r['alpha2']:.5f}, "
@@ -173,7 +179,8 @@ def _cmd_recommend(args) -> int:
     return 0
 
 
-def _cmd_simulate(args) -> int:
+def _configured_run(args):
+    """(config, wheel, simulation) of ``--wheel`` on ``--rail`` over the track of ``--config``."""
     from pathlib import Path
 
     import yaml
@@ -183,17 +190,13 @@ def _cmd_simulate(args) -> int:
     from wpfts.track.irregularities import configured_irregularities
     from wpfts.track.layout import design_layout
     from wpfts.vehicle.run import prepare_track_run
-    from wpfts.vehicle.simulate import write_run
 
     path = Path(args.config)
     try:
         cfg = yaml.safe_load(path.read_text())
     except (OSError, yaml.YAMLError) as e:
         raise InputError(f"--config '{path}': cannot be read ({e})") from e
-    out = Path(args.out)
-    if out.suffix.lower() not in (".h5", ".hdf5"):
-        raise InputError(f"--out '{out}': the run is written as HDF5 (.h5)")
-    if args.length_km is not None and not args.length_km > 0:
+    if getattr(args, "length_km", None) is not None and not args.length_km > 0:
         raise InputError(f"--length-km {args.length_km}: must be > 0")
     wheel = wheel_profile(args.wheel, cfg.get("baseline", {}).get("step_mm", 0.1) * 1e-3)
     tc = cfg["track"]
@@ -201,14 +204,78 @@ def _cmd_simulate(args) -> int:
     irr, _ = configured_irregularities(tc.get("irregularities", {}), layout.length,
                                        cfg.get("seeds", {}).get("irregularities", 0))
     vehicle = dict(cfg.get("vehicle", {}))
-    if args.length_km is not None:
+    if getattr(args, "length_km", None) is not None:
         vehicle["length_km"] = args.length_km
-    sim = prepare_track_run(wheel, {**track_params(cfg), "rail": args.rail}, tc, irr, cfg.get("contact", {}),
-                            vehicle, cfg.get("geometry"))
+    cfg["track_params"] = {**track_params(cfg), "rail": args.rail}
+    sim = prepare_track_run(wheel, cfg["track_params"], tc, irr, cfg.get("contact", {}), vehicle, cfg.get("geometry"))
+    return cfg, wheel, sim
+
+
+def _cmd_simulate(args) -> int:
+    from pathlib import Path
+
+    from wpfts.vehicle.simulate import write_run
+
+    out = Path(args.out)
+    if out.suffix.lower() not in (".h5", ".hdf5"):
+        raise InputError(f"--out '{out}': the run is written as HDF5 (.h5)")
+    cfg, wheel, sim = _configured_run(args)
     res = sim.run()
     write_run(res, out, attrs={"profile": wheel.name, "rail": args.rail})
     print(f"{wheel.name} on {args.rail}: {res.status} ({res.reason}); {res.t[-1]:.1f} s simulated over "
           f"{res.s[-1] - res.s[0]:.0f} m; wall time {res.wall_time:.1f} s; real-time factor {res.real_time_factor:.1f}")
+    return 0 if res.status == "ok" else 1
+
+
+def _cmd_evaluate(args) -> int:
+    """All objectives the project computes for one profile: track run, critical speed, CCI."""
+    import time
+    from pathlib import Path
+
+    from wpfts.assess.cci import gaussian_cci, mbs_cci
+    from wpfts.assess.stability import CriticalSpeedSettings, critical_speed, linear_critical_speed
+    from wpfts.assess.table import OBJECTIVE_ORDER, UNITS
+    from wpfts.assess.track_run import displacement_distribution, track_objectives
+    from wpfts.files import atomic_path
+    from wpfts.geometry.contact import lateral_grid
+    from wpfts.geometry.layout import track_geometry
+
+    out = Path(args.out)
+    if out.suffix.lower() != ".json":
+        raise InputError(f"--out '{out}': the objectives are written as JSON (.json)")
+    t0 = time.perf_counter()
+    cfg, wheel, sim = _configured_run(args)
+    res = sim.run()
+    obj = {c: None for c in OBJECTIVE_ORDER}
+    status = res.status
+    extra = {}
+    if res.status == "ok":
+        run = res.stored()
+        tr = track_objectives(run, sim.model.wheel_load, name=f"{wheel.name} run",
+                              include_spin=cfg.get("objectives", {}).get("wear_include_spin", False))
+        obj.update({k: tr[k] for k in ("wt", "wf", "fsu", "Q", "H", "fde", "eta", "Nmv")})
+        extra["safety_ok"] = tr["safety_ok"]
+        g = cfg.get("geometry", {})
+        table = track_geometry(wheel, **cfg["track_params"]).table(
+            y=lateral_grid(g.get("range_mm", 15.0), g.get("step_mm", 0.05)), roll=g.get("roll", True))
+        c = cfg.get("cci", {})
+        yc = table["s_right"] * 1e3
+        centres, dens, _ = displacement_distribution(run)
+        obj["CCI"] = mbs_cci(table.y * 1e3, yc, centres, dens, c.get("window_mm", 0.1))["CCI"]
+        extra["CCI_gauss"] = gaussian_cci(table.y * 1e3, yc, c.get("sigma_mm", 2.5), c.get("window_mm", 0.1))
+    cs = CriticalSpeedSettings.from_config(cfg.get("critical_speed", {}))
+    v = critical_speed(sim.model, sim.wrt, cs, sim.settings)
+    obj["vcr"] = None if v.vcr_kmh != v.vcr_kmh else v.vcr_kmh
+    lin = linear_critical_speed(sim.model, sim.wrt, cs.linear_amplitude_mm * 1e-3, cs.linear_speeds_kmh, sim.settings)
+    extra.update(vcr_bound=v.bound, vcr_status=v.status, vcr_lin=lin["vcr_lin"], vcr_lin_bound=lin["bound"])
+    missing = [k for k, val in obj.items() if val is None]
+    if status == "ok" and missing:
+        status = f"incomplete: {', '.join(missing)} not computed"
+    doc = {"profile": wheel.name, "rail": args.rail, "objectives": obj, "units": {k: UNITS[k] for k in obj},
+           "status": status, "reason": res.reason, "details": extra, "wall_time_s": time.perf_counter() - t0}
+    with atomic_path(out) as tmp:
+        tmp.write_text(json.dumps(doc, indent=1))
+    print(json.dumps(doc, indent=1))
     return 0 if res.status == "ok" else 1
 
 
@@ -283,7 +350,8 @@ def build_parser() -> argparse.ArgumentParser:
     w = r.add_mutually_exclusive_group(required=True)
     w.add_argument("--weights", help="eleven manual weights: wt,wf,fsu,Q,H,fde,eta,vcr,Nmv,CCI,RD")
     w.add_argument("--case", help="a named weight case of --config")
-    r.add_argument("--config", default="config/config.yaml", help="config with weights.cases [config/config.yaml]")
+    r.add_argument("--config", default="config/config.yaml",
+                   help="config with weights.cases and profiles.en15313_limits [config/config.yaml]")
     r.add_argument("--bounds", default="0.95,1.05,0.98,1.02", help="a1_lo,a1_hi,a2_lo,a2_hi [paper's passenger case]")
     r.add_argument("--seed", type=int, default=12299, help="PSO seed [12299]")
     r.add_argument("--json", action="store_true", help="print the result as JSON")
@@ -299,6 +367,15 @@ def build_parser() -> argparse.ArgumentParser:
     v.add_argument("--length-km", type=float, default=None, help="run only the first L km of the track")
     v.add_argument("--out", required=True, help="output HDF5 file (.h5)")
     v.set_defaults(func=_cmd_simulate)
+
+    e = sub.add_parser("evaluate", help="all objectives of one wheel profile (track run, critical speed, CCI) as JSON",
+                       description="Run the track run, the critical-speed run and the CCI of one profile, as the "
+                                   "workflow does for every sample, and write the objectives as JSON.")
+    e.add_argument("--wheel", required=True, help="wheel profile: name (S1002) or file (.csv, .prw)")
+    e.add_argument("--rail", default="60E2", help="rail: 60E1, 60E1_railA, 60E2, EN15302_railA or a file [60E2]")
+    e.add_argument("--config", default="config/config.yaml", help="workflow config [config/config.yaml]")
+    e.add_argument("--out", required=True, help="output JSON")
+    e.set_defaults(func=_cmd_evaluate)
     return ap
 
 

@@ -87,3 +87,33 @@ def recommend_profiles(table: pd.DataFrame, case: dict, bounds: dict, seed: int,
             "o_samples": o.tolist(), "constraints": constraints,
             "loo_rmse_per_objective": {c: n.loo_rmse for c, n in per_obj.items()}, "recommendations": out,
             "_surrogate": net, "_feasible": ok}
+
+
+def pareto_front(table: pd.DataFrame, pair, bounds: dict, en15313_limits: dict | None = None, grid: int = 201):
+    """The Pareto front of two objectives over the design space from their RBF surrogates (dense grid,
+    predicted-feasible points only; ``vcr`` maximised, the others minimised). Returns a DataFrame of the
+    non-dominated grid points (alpha1, alpha2 and the two predicted objectives), sorted along the front."""
+    t = usable_samples(table)
+    a, b = pair
+    for c in pair:
+        if c not in t.columns:
+            raise InputError(f"Pareto front: objective '{c}' is not in the objective table (not computed)")
+    A = t[["alpha1", "alpha2"]].to_numpy(float)
+    nets = [fit_rbf(A, t[c].to_numpy(float), bounds) for c in pair]
+    g1 = np.linspace(*bounds["alpha1"], grid)
+    g2 = np.linspace(*bounds["alpha2"], grid)
+    G1, G2 = np.meshgrid(g1, g2, indexing="ij")
+    P = np.column_stack([G1.ravel(), G2.ravel()])
+    ok, _ = feasibility(t, bounds, en15313_limits)
+    P = P[ok(P)]
+    if P.shape[0] == 0:
+        return pd.DataFrame(columns=["alpha1", "alpha2", a, b])
+    V = np.column_stack([n(P) for n in nets])
+    S = V * np.array([-1.0 if c == "vcr" else 1.0 for c in pair])  # both to be minimised
+    order = np.lexsort((S[:, 1], S[:, 0]))
+    front, best = [], np.inf
+    for i in order:  # sweep in the first objective: keep points that improve the second
+        if S[i, 1] < best:
+            front.append(i)
+            best = S[i, 1]
+    return pd.DataFrame({"alpha1": P[front, 0], "alpha2": P[front, 1], a: V[front, 0], b: V[front, 1]})

@@ -64,3 +64,25 @@ def plot_recommended(baseline, profiles: dict, curves: dict, path) -> None:
     for a in (ax, bx):
         a.grid(True, lw=0.3)
     save(fig, path)
+
+
+def plot_pareto(front, samples, recs, pair, path) -> None:
+    """The surrogate Pareto front of two objectives, the samples and the weighted-sum recommendations
+    (predicted: open, simulated: filled)."""
+    a, b = pair
+    fig, ax = new_figure(1, 1, height=4.4, width=6.2)
+    ax.plot(samples[a], samples[b], "k.", ms=4, label="samples (simulated)")
+    if len(front):
+        ax.plot(front[a], front[b], "-", color="C0", lw=1.5, label="Pareto front (surrogates, feasible)")
+    for k, r in enumerate(recs):
+        c = f"C{k + 1}"
+        if np.isfinite(r.get(f"pred_{a}", np.nan)) and np.isfinite(r.get(f"pred_{b}", np.nan)):
+            ax.plot(r[f"pred_{a}"], r[f"pred_{b}"], "o", mfc="none", mec=c, ms=8)
+        ax.plot(r[a], r[b], "o", color=c, ms=6, label=f"{r['rid']} (open: predicted)")
+    ax.set_xlabel(a)
+    ax.set_ylabel(b)
+    ax.grid(True, lw=0.3)
+    ax.legend(fontsize=6, loc="best")
+    ax.set_title(f"Pareto front {a} – {b} ({'max' if a == 'vcr' else 'min'} {a}, min {b}) and the weighted-sum "
+                 "recommendations", fontsize=8)
+    save(fig, path)

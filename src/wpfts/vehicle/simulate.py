@@ -185,6 +185,14 @@ class RunResult:
     def fs(self) -> float:
         return float(self.meta["output_hz"])
 
+    def stored(self) -> "StoredRun":
+        """The run as :func:`read_run` would return it from its file (same channel names), without the file."""
+        data = {"time/t": self.t, "time/s": self.s, "time/V": self.V, "bodies/q": self.q, "bodies/qd": self.qd,
+                "bodies/qdd": self.qdd, "wheelsets/y_rel": self.y_rel,
+                **{f"contact/{k}": self.contact(k) for k in CONTACT_FIELDS},
+                **{f"floor/{k}": self.floor_acc[:, :, j] for j, k in enumerate(("ax", "ay", "az"))}}
+        return StoredRun(data, {**self.meta, "status": self.status, "reason": self.reason})
+
     @property
     def real_time_factor(self) -> float:
         """Simulated time over wall time."""

@@ -1,0 +1,32 @@
+"""Rule pareto: the Pareto front of two objectives (config weights.pareto) from their surrogates, with the
+samples and every weighted-sum recommendation (predicted and simulated)."""
+
+import pandas as pd
+from _helpers import run
+
+from wpfts.errors import InputError
+from wpfts.optimise.recommend import pareto_front, usable_samples
+from wpfts.report.optimise import plot_message, plot_pareto
+from wpfts.tables import read_parquet, write_csv_table
+
+
+def main(snakemake, log):
+    p = snakemake.params
+    pair = tuple(p.pair)
+    table, _ = read_parquet(snakemake.input.table)
+    ver, _ = read_parquet(snakemake.input.verification)
+    try:
+        front = pareto_front(table, pair, p.bounds, p.limits)
+    except InputError as e:
+        write_csv_table(pd.DataFrame(columns=["alpha1", "alpha2", *pair]), snakemake.output.table, str(e))
+        plot_message(snakemake.output.figure, f"Pareto front {pair[0]}–{pair[1]}: not computable\n{e}")
+        log.warning("%s", e)
+        return
+    write_csv_table(front, snakemake.output.table, f"Pareto front of {pair[0]} and {pair[1]} over the design space "
+                    "from the RBF surrogates (predicted-feasible grid points), vcr maximised, others minimised")
+    recs = [r for _, r in ver.iterrows() if pair[0] in ver.columns and pair[1] in ver.columns]
+    plot_pareto(front, usable_samples(table), recs, pair, snakemake.output.figure)
+    log.info("Pareto front %s-%s: %d points", *pair, len(front))
+
+
+run(snakemake, main)  # noqa: F821
