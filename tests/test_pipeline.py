@@ -23,6 +23,9 @@ BIN = Path(sys.executable).parent
 #: targets up to the contact geometry (profiles, summary, tables, conicity): for the rerun tests that do not
 #: need the vehicle runs
 GEOMETRY = ("results/test/profiles/summary.csv", "results/test/geometry/conicity.csv")
+#: the optimisation's jobs when the objective table changes (7 weight cases; the recommended profiles' own
+#: jobs come after the checkpoint, so a dry run does not list them)
+OPTIMISATION = {"recommend": 7, "recommendations": 1, "verification": 1, "pareto": 1, "report": 1}
 
 
 def smk(workdir, *args, check=True):
@@ -35,7 +38,7 @@ def smk(workdir, *args, check=True):
 
 def planned(workdir, config, *targets):
     """Rule -> number of jobs a dry run would execute ({} when there is nothing to do); default target all."""
-    r = smk(workdir, "-n", "--configfile", str(config), *targets)
+    r = smk(workdir, "-n", *targets, "--configfile", str(config))  # targets before the (nargs=+) configfile
     out = r.stdout + r.stderr
     if "Nothing to be done" in out:
         return {}
@@ -143,26 +146,27 @@ def test_track_change_reruns_track_and_runs_only(test_run):
     cfg = write_config(wd, **{"seeds.irregularities": 8})
     # the optimisation re-runs on the new objectives (the recommended profiles' runs after its checkpoint)
     assert planned(wd, cfg) == {"track": 1, "track_run": 11, "track_objectives": 11, "cci": 11, "objective_table": 1,
-                                "recommend": 7, "recommendations": 1, "verification": 1, "report": 1, "all": 1}
+                                **OPTIMISATION, "all": 1}
 
 
 def test_critical_speed_change_reruns_no_track_run(test_run):
     wd, _ = test_run
     cfg = write_config(wd, **{"critical_speed.accel": -0.2})
-    assert planned(wd, cfg) == {"critical_speed": 11, "objective_table": 1, "recommend": 7, "recommendations": 1, "verification": 1, "report": 1, "all": 1}
+    assert planned(wd, cfg) == {"critical_speed": 11, "objective_table": 1, **OPTIMISATION, "all": 1}
 
 
 def test_objective_option_reruns_post_processing_only(test_run):
     wd, _ = test_run
     cfg = write_config(wd, **{"objectives.wear_include_spin": True})
-    assert planned(wd, cfg) == {"track_objectives": 11, "cci": 11, "objective_table": 1, "recommend": 7, "recommendations": 1, "verification": 1, "report": 1, "all": 1}
+    assert planned(wd, cfg) == {"track_objectives": 11, "cci": 11, "objective_table": 1, **OPTIMISATION, "all": 1}
 
 
 def test_weight_change_reruns_no_sample_simulation(test_run):
     # only the optimisation of the changed case (and, after the checkpoint, a recommendation that moved)
     wd, _ = test_run
     cfg = write_config(wd, **{"weights.cases.total_wear": {"w": 100, "fde": 10}})
-    assert planned(wd, cfg) == {"recommend": 1, "recommendations": 1, "verification": 1, "report": 1, "all": 1}
+    assert planned(wd, cfg) == {"recommend": 1, "recommendations": 1, "verification": 1, "pareto": 1, "report": 1,
+                                "all": 1}
 
 
 def test_touch_without_change_reruns_nothing(test_run):
@@ -175,7 +179,7 @@ def test_baseline_content_change_reruns_profiles(tmp_path):
     base = tmp_path / "my_wheel.csv"
     write_profile(s1002(1e-4), base)
     cfg = write_config(tmp_path, **{"baseline.profile": str(base)})
-    smk(tmp_path, "--cores", "2", "--configfile", str(cfg), *GEOMETRY)
+    smk(tmp_path, "--cores", "2", *GEOMETRY, "--configfile", str(cfg))
     assert planned(tmp_path, cfg, *GEOMETRY) == {}
     base.touch()  # same content, newer time: checksums say nothing changed
     assert planned(tmp_path, cfg, *GEOMETRY) == {}
@@ -191,7 +195,7 @@ def test_one_design_row_reruns_one_sample(tmp_path):
     d = tmp_path / "design.csv"
     d.write_text("sid,alpha1,alpha2\n0,1.0,1.0\n1,0.96,0.99\n2,1.04,1.01\n")
     cfg = write_config(tmp_path, **{"design.file": str(d)})
-    smk(tmp_path, "--cores", "2", "--configfile", str(cfg), *GEOMETRY)
+    smk(tmp_path, "--cores", "2", *GEOMETRY, "--configfile", str(cfg))
     d.write_text("sid,alpha1,alpha2\n0,1.0,1.0\n1,0.97,0.99\n2,1.04,1.01\n")
     jobs = planned(tmp_path, cfg, *GEOMETRY)
     assert jobs.get("profile") == 1 and jobs.get("design") == 1 and "baseline_profile" not in jobs
@@ -203,7 +207,7 @@ def test_interrupted_run_continues(tmp_path):
     smk(tmp_path, "results/test/profiles/s0.csv", "results/test/profiles/s1.csv", "--cores", "1", "--configfile", str(cfg))
     jobs = planned(tmp_path, cfg, *GEOMETRY)
     assert jobs.get("profile") == 8  # s2 … s9 only
-    smk(tmp_path, "--cores", "2", "--configfile", str(cfg), *GEOMETRY)
+    smk(tmp_path, "--cores", "2", *GEOMETRY, "--configfile", str(cfg))
     assert planned(tmp_path, cfg, *GEOMETRY) == {}
 
 

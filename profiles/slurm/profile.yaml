@@ -38,13 +38,28 @@ set-resources:
   conicity_summary: {runtime: 15, mem_mb: 2000}
   rail_comparison: {runtime: 10, mem_mb: 1000}
   track: {runtime: 10, mem_mb: 2000}             # 15 km at 0.25 m and the Fig. 3 PSDs
+  track_run: {runtime: 15, mem_mb: 2000}         # 15 km at 200 km/h: 10-30 s, 95 MB of output
+  track_objectives: {runtime: 10, mem_mb: 2000}  # reads the whole run: 2-4 s
+  cci: {runtime: 5, mem_mb: 1000}
+  critical_speed: {runtime: 15, mem_mb: 1000}    # 5-30 s (400 km/h down to v_cr)
+  objective_table: {runtime: 5, mem_mb: 1000}
+  recommend: {runtime: 15, mem_mb: 1000}         # RBF fits with leave-one-out per objective and constraint
+  recommendations: {runtime: 5, mem_mb: 500}
+  recommended_profile: {runtime: 5, mem_mb: 500}
+  verification: {runtime: 5, mem_mb: 1000}
+  pareto: {runtime: 10, mem_mb: 1000}
+  report: {runtime: 10, mem_mb: 2000}
 
 # The per-sample jobs are small (seconds): a sample's profile and contact table form one group, and 10 such
 # groups go into one SLURM job, so 80 profiles make 8 submissions instead of 160. Trade-off: if one job of a
 # group fails, the whole group job fails and its other (cheap) samples are redone by the next run; use
-# `--group-components sample=1` for one sample per job. Long simulation rules are not grouped.
+# `--group-components sample=1` for one sample per job. Likewise the post-processing of the runs (track
+objectives and CCI, a few seconds each) goes 10 to a job (`post`). Long simulation rules are not grouped.
 groups:
   profile: sample
   contact_table: sample
+  track_objectives: post
+  cci: post
 group-components:
   sample: 10
+  post: 10

@@ -22,7 +22,12 @@ REPO = Path(__file__).resolve().parents[2]
 BIN = Path(sys.executable).parent
 FAST = ["--slurm-status-command", "squeue", "--slurm-init-seconds-before-status-checks", "5",
         "--seconds-between-status-checks", "2"]
-TABLES = ["design.csv", "profiles/summary.csv", "geometry/conicity.csv", "geometry/rail_comparison.csv"]
+TABLES = ["design.csv", "profiles/summary.csv", "geometry/conicity.csv", "geometry/rail_comparison.csv",
+          "objectives/table.csv"]
+#: up to Module II's output, every sample simulated (the optimisation after it runs locally in the pipeline tests)
+TARGET = "results/test/objectives/table.parquet"
+#: up to the contact geometry (the resume test)
+GEOMETRY = "results/test/geometry/conicity.csv"
 
 
 def smk(workdir, *args, env=None, slurm=True):
@@ -51,10 +56,10 @@ def fresh(tmp_path, name):
 
 def test_slurm_run_equals_local_run(tmp_path):
     local = fresh(tmp_path, "local")
-    rc, out, _ = smk(local, slurm=False)
+    rc, out, _ = smk(local, TARGET, slurm=False)
     assert rc == 0, out
     cl = fresh(tmp_path, "slurm")
-    rc, out, n = smk(cl)
+    rc, out, n = smk(cl, TARGET)
     assert rc == 0, out
     assert n >= 5  # design, baseline, the grouped samples, summaries and figures
     assert "group_sample" in out  # the per-sample jobs went as group jobs
@@ -63,7 +68,7 @@ def test_slurm_run_equals_local_run(tmp_path):
         b = pd.read_csv(cl / "results" / "test" / t, comment="#")
         pd.testing.assert_frame_equal(a, b, check_exact=True)
     # a second run has nothing to do
-    rc, out, n = smk(cl, "-n")
+    rc, out, n = smk(cl, TARGET, "-n")
     assert rc == 0 and "Nothing to be done" in out
 
 
@@ -81,22 +86,22 @@ def test_no_slurm_reachable_is_reported(tmp_path):
 def test_failed_job_then_resume(tmp_path):
     wd = fresh(tmp_path, "resume")
     # the profiles first (locally), then one of them damaged: its contact table job fails on the cluster
-    rc, out, _ = smk(wd, *[f"results/test/profiles/s{k}.csv" for k in range(4)], "results/test/profiles/baseline.csv",
+    rc, out, _ = smk(wd, *[f"results/test/profiles/s{k}.csv" for k in range(10)], "results/test/profiles/baseline.csv",
                      slurm=False)
     assert rc == 0, out
     bad = wd / "results" / "test" / "profiles" / "s2.csv"
     bad.write_text("y_mm,z_mm\n0,0\n1,1\n")
     # one sample per group job here: a failing job takes down only its own group, whose other samples would
     # be redone (cheap ones, by design of the grouping in profiles/slurm)
-    rc, out, n = smk(wd, "--group-components", "sample=1")
+    rc, out, n = smk(wd, GEOMETRY, "--group-components", "sample=1")
     assert rc != 0, "the damaged sample must fail"
     assert "contact_table" in out and "Error" in out
     geo = wd / "results" / "test" / "geometry"
     done = {p.name: p.stat().st_mtime for p in geo.glob("s*.h5")}
-    assert set(done) == {"s0.h5", "s1.h5", "s3.h5"}  # keep-going: the other samples finished
+    assert set(done) == {f"s{k}.h5" for k in range(10) if k != 2}  # keep-going: the other samples finished
     # repair (remove the damaged file) and run again: only the missing sample and the summaries are redone
     bad.unlink()
-    rc, out, n = smk(wd, "--group-components", "sample=1")
+    rc, out, n = smk(wd, GEOMETRY, "--group-components", "sample=1")
     assert rc == 0, out
     assert {p.name: p.stat().st_mtime for p in geo.glob("s*.h5") if p.name in done} == done
     assert (geo / "s2.h5").is_file() and (wd / "results" / "test" / "geometry" / "conicity.csv").is_file()
