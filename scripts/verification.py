@@ -41,7 +41,8 @@ def main(snakemake, log):
                              "relative_error": (pred - s[c]) / s[c] if s[c] else np.nan})
         row["feasible"] = row["en15313_ok"] and row["safety_ok"]
         wide.append(row)
-    write_parquet(pd.DataFrame(wide), snakemake.output.table, {})
+    cols = ["rid", "case", "region", "alpha1", "alpha2", "status", "feasible"]  # kept when nothing was recommended
+    write_parquet(pd.DataFrame(wide) if wide else pd.DataFrame(columns=cols), snakemake.output.table, {})
     write_csv_table(pd.DataFrame(long, columns=["rid", "case", "objective", "predicted", "simulated",
                                                 "relative_error"]), snakemake.output.long,
                     "predicted (RBF surrogate) against simulated objective of every recommended profile")

@@ -54,7 +54,7 @@ set-resources:
 # groups go into one SLURM job, so 80 profiles make 8 submissions instead of 160. Trade-off: if one job of a
 # group fails, the whole group job fails and its other (cheap) samples are redone by the next run; use
 # `--group-components sample=1` for one sample per job. Likewise the post-processing of the runs (track
-objectives and CCI, a few seconds each) goes 10 to a job (`post`). Long simulation rules are not grouped.
+# objectives and CCI, a few seconds each) goes 10 to a job (`post`). Long simulation rules are not grouped.
 groups:
   profile: sample
   contact_table: sample
