@@ -24,8 +24,10 @@ FAST = ["--slurm-status-command", "squeue", "--slurm-init-seconds-before-status-
         "--seconds-between-status-checks", "2"]
 TABLES = ["design.csv", "profiles/summary.csv", "geometry/conicity.csv", "geometry/rail_comparison.csv",
           "objectives/table.csv"]
-#: up to Module II's output, every sample simulated (the optimisation after it runs locally in the pipeline tests)
-TARGET = "results/test/objectives/table.parquet"
+#: up to Module II's output, every sample simulated (the optimisation after it runs locally in the pipeline
+#: tests), and the geometry summaries compared below
+TARGETS = ("results/test/objectives/table.parquet", "results/test/geometry/conicity.csv",
+           "results/test/geometry/rail_comparison.csv")
 #: up to the contact geometry (the resume test)
 GEOMETRY = "results/test/geometry/conicity.csv"
 
@@ -56,10 +58,10 @@ def fresh(tmp_path, name):
 
 def test_slurm_run_equals_local_run(tmp_path):
     local = fresh(tmp_path, "local")
-    rc, out, _ = smk(local, TARGET, slurm=False)
+    rc, out, _ = smk(local, *TARGETS, slurm=False)
     assert rc == 0, out
     cl = fresh(tmp_path, "slurm")
-    rc, out, n = smk(cl, TARGET)
+    rc, out, n = smk(cl, *TARGETS)
     assert rc == 0, out
     assert n >= 5  # design, baseline, the grouped samples, summaries and figures
     assert "group_sample" in out  # the per-sample jobs went as group jobs
@@ -68,7 +70,7 @@ def test_slurm_run_equals_local_run(tmp_path):
         b = pd.read_csv(cl / "results" / "test" / t, comment="#")
         pd.testing.assert_frame_equal(a, b, check_exact=True)
     # a second run has nothing to do
-    rc, out, n = smk(cl, TARGET, "-n")
+    rc, out, n = smk(cl, *TARGETS, "-n")
     assert rc == 0 and "Nothing to be done" in out
 
 
