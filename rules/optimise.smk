@@ -89,6 +89,7 @@ rule report:
         ],
     output:
         html=f"{RES}/report.html",
+        profiles=f"{RES}/optimisation/recommended_profiles.png",
     log:
         f"{LOGS}/report.log",
     conda:

@@ -74,7 +74,7 @@ def main(snakemake, log):
     for p in [inp.baseline_table, *inp.rec_tables]:
         t = read_table_h5(p)
         curves[Path(p).stem] = (CURVE_AMPLITUDES, annex_b(t.y, t["dr"], CURVE_AMPLITUDES))
-    fig = Path(snakemake.output.html).parent / "report_profiles.png"
+    fig = snakemake.output.profiles
     plot_recommended(read_profile(inp.baseline), prof, curves, fig)
     parts += ["<h2>Recommended profiles and their equivalent conicity</h2>", _img(fig)]
     parts += [f"<h2>Pareto front {' – '.join(snakemake.params.pareto)} and the recommendations</h2>", _img(inp.pareto, 560)]

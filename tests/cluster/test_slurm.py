@@ -66,9 +66,9 @@ def test_slurm_run_equals_local_run(tmp_path):
     assert n >= 5  # design, baseline, the grouped samples, summaries and figures
     assert "group_sample" in out  # the per-sample jobs went as group jobs
     for t in TABLES:
-        a = pd.read_csv(local / "results" / "test" / t, comment="#")
-        b = pd.read_csv(cl / "results" / "test" / t, comment="#")
-        pd.testing.assert_frame_equal(a, b, check_exact=True)
+        a, b = (pd.read_csv(d / "results" / "test" / t, comment="#") for d in (local, cl))
+        timing = [c for c in a.columns if c.endswith("wall_time")]  # how long a job took: not a result
+        pd.testing.assert_frame_equal(a.drop(columns=timing), b.drop(columns=timing), check_exact=True)
     # a second run has nothing to do
     rc, out, n = smk(cl, *TARGETS, "-n")
     assert rc == 0 and "Nothing to be done" in out
