@@ -4,6 +4,7 @@ balance speed and cant deficiency, eigenfrequencies, frictional power, step inde
 import numpy as np
 import pytest
 
+from wpfts.assess.track_run import track_objectives
 from wpfts.errors import InputError
 from wpfts.geometry.conicity import harmonic
 from wpfts.geometry.layout import track_geometry
@@ -58,7 +59,8 @@ def test_kinematic_wavelength_of_a_free_wheelset(geo60e2):
     """Klingel: L = 2π √(r0 b0 / λ) with λ the equivalent conicity at the oscillation's amplitude."""
     wrt = wheel_rail_table(track_geometry(wheel_profile("S1002", 1e-4), "60E1", "1:40"))
     ws = single_wheelset()
-    sim = Simulation(ws, wrt, track_arrays(None, None, 400.0), 5.0)
+    # 5 m/s: the creep forces damp at ~2400 1/s, so the step must be well below the default's 1 ms
+    sim = Simulation(ws, wrt, track_arrays(None, None, 400.0), 5.0, settings=RunSettings(dt=2.5e-4))
     sim.state[0] = 3e-3
     res = sim.run(300.0)
     y = res.y_rel[:, 0]
@@ -182,9 +184,33 @@ def test_frictional_power_never_negative_and_outputs_written(model, wrt, tmp_pat
     assert back.attrs["status"] == "ok"
     with pytest.raises(InputError, match="missing channel"):
         read_run(tmp_path / "run.h5", required=("contact/nonexistent",))
+    part = read_run(tmp_path / "run.h5", only=("contact/N", "time/t"))
+    assert set(k for k in part.data if "@" not in k) == {"contact/N", "time/t"}
+    assert np.array_equal(part["contact/N"], back["contact/N"]) and part.attrs["status"] == "ok"
+    with pytest.raises(InputError, match="missing channel"):
+        read_run(tmp_path / "run.h5", only=("contact/nonexistent",))
 
 
-def test_results_independent_of_the_step(model, wrt):
+def test_objectives_independent_of_the_default_step(model, wrt):
+    """The paper's kind of curve (R 5000 m, 120 mm cant, TB/T 3352 irregularities, 200 km/h: tread contact
+    only): the default step (0.5 ms) and half of it give the same EN objectives within 0.5 % (measured:
+    < 0.03 %)."""
+    lay = design_layout([{"radius_m": 5000.0, "transition_m": 360.0, "circular_m": 600.0,
+                          "superelevation_mm": 120.0}], 200.0)
+    irr = synthesise("tbt3352", lay.length, 0.25, (2.0, 200.0), seed=5)
+    out = []
+    for dt in (RunSettings().dt, RunSettings().dt / 2):
+        res = Simulation(model, wrt, track_arrays(lay, irr), V200, settings=RunSettings(dt=dt)).run()
+        o = track_objectives(res.stored(), model.wheel_load)
+        out.append([o[k] for k in ("wt", "Q", "H", "fde", "eta", "Nmv")])
+    a, b = np.array(out)
+    assert np.all(np.abs(a / b - 1) < 0.005)
+
+
+def test_flange_contact_results_independent_of_the_finer_step(model, wrt):
+    """A tight curve in cant deficiency (R 2500 m, 60 mm at 200 km/h: flange contact) needs the finer step
+    (docs/model.md §15): 0.25 ms and half of it agree within 1 % on these run measures (at the default
+    0.5 ms the maximum Q differs by 2 %, H and fde by 3 %)."""
     lay = design_layout([{"radius_m": 2500.0, "transition_m": 200.0, "circular_m": 200.0,
                           "superelevation_mm": 60.0}], 200.0)
     irr = synthesise("tbt3352", lay.length, 0.25, (2.0, 200.0), seed=5)
@@ -198,9 +224,29 @@ def test_results_independent_of_the_step(model, wrt):
     assert np.all(np.abs(a / b - 1) < 0.01)  # stated tolerance: 1 % on these run measures
 
 
+def test_step_too_large_for_the_creep_forces_is_refused(model, wrt):
+    """The creep forces of the centred wheelset damp at λ = C/V (Kalker's linear limit); a step with
+    λ·dt > 1 gives a bounded spurious oscillation (RK4 is unstable beyond 2.79, the creep law saturates), so
+    the run is refused before it starts, naming the setting and the lowest admissible speed."""
+    sim = Simulation(model, wrt, track_arrays(None, None, 300.0), V200, settings=RunSettings(dt=1e-3))
+    v_limit = sim.creep_rate * 1e-3  # m/s at which λ·dt = 1 for a 1 ms step
+    # C from the S1002/60E2 contact at 54.5 kN: a ≈ 5.5 mm, b ≈ 5.3 mm, C22 ≈ 3.8 on an 1813 kg wheelset
+    assert 9.0 < v_limit < 12.0
+    assert sim.creep_rate / V200 * 1e-3 < 0.25  # the design speed is far inside
+    slow = Simulation(model, wrt, track_arrays(None, None, 300.0), 0.9 * v_limit, settings=RunSettings(dt=1e-3))
+    with pytest.raises(InputError, match=r"vehicle\.dt_s = 0\.001 s is too large"):
+        slow.run(10.0)
+    # a decelerating run is checked at the lowest speed it reaches
+    dec = Simulation(model, wrt, track_arrays(None, None, 3000.0), 1.5 * v_limit, accel=-1.0,
+                     settings=RunSettings(dt=1e-3))
+    with pytest.raises(InputError, match="too large for a run down to"):
+        dec.run(duration=10.0)
+    dec.run(duration=1.0)  # still above the limit: runs
+
+
 def test_derailment_and_bad_track_are_reported(wrt):
     ws = single_wheelset()
-    sim = Simulation(ws, wrt, track_arrays(None, None, 100.0), 10.0)
+    sim = Simulation(ws, wrt, track_arrays(None, None, 100.0), 10.0, settings=RunSettings(dt=2.5e-4))
     sim.state[0] = 0.02
     res = sim.run(50.0)
     assert res.status == "derailed" and "contact table" in res.reason

@@ -21,7 +21,7 @@ def settings_from_config(contact: dict, vehicle: dict) -> RunSettings:
                        traction_bound=contact.get("traction_bound", "parabolic"),
                        fastsim_grid=tuple(contact.get("fastsim_grid", (20, 20))),
                        contact_damping=vehicle.get("contact_damping_kNs_per_m", 50.0) * 1e3,
-                       dt=vehicle.get("dt_s", 2.5e-4), output_hz=vehicle.get("output_hz", 500.0))
+                       dt=vehicle.get("dt_s", 5e-4), output_hz=vehicle.get("output_hz", 500.0))
 
 
 def vehicle_on_rails(wheel: Profile, track_params: dict, contact: dict, vehicle: dict, geometry: dict | None = None):

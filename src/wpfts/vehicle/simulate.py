@@ -18,6 +18,7 @@ from scipy.interpolate import CubicSpline
 
 from wpfts.contact.creep import BOUNDS, MODEL_ID, POLACH_2005
 from wpfts.contact.kalker import TABLE as KALKER_TABLE
+from wpfts.contact.kalker import kalker_coefficients
 from wpfts.errors import InputError
 from wpfts.files import H5_LOCKING, atomic_path
 from wpfts.track.irregularities import B_HALF, Irregularities
@@ -104,10 +105,11 @@ class RunSettings:
     fastsim_grid: tuple[int, int] = (20, 20)
     polach_extension: bool = False
     contact_damping: float = 50e3  # N s/m per wheel at the static load (Hunt–Crossley form)
-    dt: float = 2.5e-4
+    dt: float = 5e-4
     output_hz: float = 500.0
     y_max: float = 0.0149  # m: lateral displacement beyond which the run counts as derailed (table edge)
     v_min: float = 0.5
+    max_creep_step: float = 1.0  # largest creep damping rate × dt of a run (RK4 is stable to 2.79)
 
     def check(self):
         if self.creep_model not in MODEL_ID:
@@ -218,6 +220,28 @@ def _pars(settings: RunSettings, V0, acc, s0, alpha, y_max):
     return par
 
 
+def creep_rate_coefficient(model: VehicleModel, wrt: WheelRailTable, settings: RunSettings) -> float:
+    """C (m/s²) of the fastest creep-force decay of the wheelsets, rate λ = C / V (1/s).
+
+    In the linear (Kalker) limit the creep forces of the centred wheelset at the static load act as dampers:
+    laterally 2·G·a·b·C22 / V on the wheelset mass, in yaw 2·G·a·b·C11·b0² / V on its yaw inertia — the two
+    fastest eigenvalues of the wheelset's creep dynamics. The explicit RK4 step needs λ·dt well below 2.79
+    (its stability limit on the real axis); a nonlinear creep law only saturates, so a too large step shows
+    as a spurious, bounded oscillation rather than a divergence — hence the check before a run."""
+    i0 = int(np.argmin(np.abs(wrt.y)))
+    c3 = model.wheel_load ** (1.0 / 3.0)
+    C = 0.0
+    for side in range(2):
+        c = wrt.ctab[i0, side, 0]
+        a, b = c3 * c[K.CT_A1], c3 * c[K.CT_B1]
+        c11, c22, _, _ = kalker_coefficients(a, b, settings.nu)
+        k11, k22 = settings.G * a * b * c11, settings.G * a * b * c22
+        for w in model.ws:
+            m, Iz = model.bodies[w, 0], model.bodies[w, 3]
+            C = max(C, 2 * k22 / m, 2 * k11 * c[K.CT_ARM] ** 2 / Iz)
+    return float(C)
+
+
 class Simulation:
     """A model on a track with its contact table, ready to integrate; the state can be set and stepped."""
 
@@ -242,6 +266,7 @@ class Simulation:
         self.y_max = min(self.settings.y_max, abs(wrt.y[0]) - wrt.dy, wrt.y[-1] - wrt.dy)
         self.par = _pars(self.settings, speed, accel, self.s_start, alpha, self.y_max)
         self.polach_par = np.array(POLACH_2005["dry"], float)
+        self.creep_rate = creep_rate_coefficient(model, wrt, self.settings)
         self.state = np.zeros(2 * model.nb * K.NQ)
         self.t = 0.0
         self.rec_every = max(1, int(round(1.0 / (self.settings.output_hz * self.settings.dt))))
@@ -289,6 +314,16 @@ class Simulation:
         self.s_start = float(s_now)
         self.t = 0.0
 
+    def _check_step(self, v_lowest: float) -> None:
+        """Refuse a run whose lowest speed makes the fixed step too large for the creep forces."""
+        dt, lim = self.settings.dt, self.settings.max_creep_step
+        rate = self.creep_rate / v_lowest
+        if rate * dt > lim:
+            raise InputError(
+                f"vehicle.dt_s = {dt:g} s is too large for a run down to {v_lowest * 3.6:.1f} km/h: the creep forces "
+                f"damp the wheelsets at {rate:.0f} 1/s there and the explicit RK4 step needs rate × dt <= {lim:g}; "
+                f"use vehicle.dt_s <= {lim / rate:.2g} s, or run above {self.creep_rate * dt / lim * 3.6:.1f} km/h")
+
     def distance_to_time(self, distance: float) -> float:
         V0, a = self.par[K.P_V0], self.par[K.P_ACC]
         if a == 0:
@@ -314,6 +349,8 @@ class Simulation:
             if dist > self.available + 1e-6:
                 raise InputError(f"run distance {dist:.0f} m exceeds the {self.available:.0f} m the track allows")
             T = self.distance_to_time(dist)
+        self._check_step(max(min(self.par[K.P_V0] + self.par[K.P_ACC] * (self.t + T),
+                                 self.par[K.P_V0] + self.par[K.P_ACC] * self.t), st_.v_min))
         rec_every = self.rec_every
         n_total = int(np.floor(T / st_.dt))
         nrec = K.rec_size(self.model.nb, self.model.nw, self.model.floor.shape[0])
@@ -414,14 +451,19 @@ class StoredRun:
         return self.data[key]
 
 
-def read_run(path: str | os.PathLike, required=()) -> StoredRun:
-    """Read a track run; ``required`` channel names ('group/name') that are missing raise InputError."""
+def read_run(path: str | os.PathLike, required=(), only=None) -> StoredRun:
+    """Read a track run; ``required`` channel names ('group/name') that are missing raise InputError. With
+    ``only`` (channel names), just those channels are read (those missing raise InputError too); the
+    attributes are always read."""
+    if only is not None:
+        required = tuple(required) + tuple(only)
     try:
         with h5py.File(path, "r", locking=H5_LOCKING) as f:
             data = {}
             for gname, g in f.items():
                 for name, d in g.items():
-                    data[f"{gname}/{name}"] = d[()]
+                    if only is None or f"{gname}/{name}" in only:
+                        data[f"{gname}/{name}"] = d[()]
                 data.update({f"{gname}@{k}": v for k, v in g.attrs.items()})
             attrs = dict(f.attrs)
     except OSError as e:
