@@ -2,9 +2,27 @@
 # the same per-profile rules as the samples (verification); the report.
 
 
+rule surrogates:
+    input:
+        table=f"{RES}/objectives/table.parquet",
+    output:
+        f"{RES}/optimisation/surrogates.json",
+    log:
+        f"{LOGS}/surrogates.log",
+    benchmark:
+        f"{BENCH}/surrogates.tsv"
+    conda:
+        "../envs/wpfts.yaml"
+    params:
+        bounds=config["design"]["bounds"],
+    script:
+        "../scripts/surrogates.py"
+
+
 rule recommend:
     input:
         table=f"{RES}/objectives/table.parquet",
+        surrogates=f"{RES}/optimisation/surrogates.json",
     output:
         json=f"{RES}/optimisation/{{case}}.json",
         figure=report(
@@ -120,6 +138,7 @@ rule report:
 rule pareto:
     input:
         table=f"{RES}/objectives/table.parquet",
+        surrogates=f"{RES}/optimisation/surrogates.json",
         verification=f"{RES}/optimisation/verification.parquet",
     output:
         table=f"{RES}/optimisation/pareto.csv",

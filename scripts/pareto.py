@@ -5,6 +5,7 @@ import pandas as pd
 from _helpers import run
 
 from wpfts.errors import InputError
+from wpfts.optimise.rbf import read_networks
 from wpfts.optimise.recommend import pareto_front, usable_samples
 from wpfts.report.optimise import plot_message, plot_pareto
 from wpfts.tables import read_parquet, write_csv_table
@@ -15,8 +16,9 @@ def main(snakemake, log):
     pair = tuple(p.pair)
     table, _ = read_parquet(snakemake.input.table)
     ver, _ = read_parquet(snakemake.input.verification)
+    surrogates = read_networks(snakemake.input.surrogates)
     try:
-        front = pareto_front(table, pair, p.bounds, p.limits)
+        front = pareto_front(table, pair, p.bounds, p.limits, surrogates=surrogates)
     except InputError as e:
         write_csv_table(pd.DataFrame(columns=["alpha1", "alpha2", *pair]), snakemake.output.table, str(e))
         plot_message(snakemake.output.figure, f"Pareto front {pair[0]}–{pair[1]}: not computable\n{e}")

@@ -8,6 +8,7 @@ from _helpers import run
 
 from wpfts.errors import InputError
 from wpfts.files import atomic_path
+from wpfts.optimise.rbf import read_networks
 from wpfts.optimise.recommend import recommend_profiles, usable_samples
 from wpfts.report.optimise import plot_message, plot_response
 from wpfts.tables import read_parquet
@@ -17,9 +18,10 @@ def main(snakemake, log):
     p = snakemake.params
     case_name = snakemake.wildcards.case
     table, _ = read_parquet(snakemake.input.table)
+    surrogates = read_networks(snakemake.input.surrogates)
     out = {"case": case_name, "weights": p.case}
     try:
-        res = recommend_profiles(table, p.case, p.bounds, p.seed, p.limits)
+        res = recommend_profiles(table, p.case, p.bounds, p.seed, p.limits, surrogates=surrogates)
     except InputError as e:  # e.g. the case weighs an objective not computed yet: said, not fatal
         out.update(status="not computable", reason=str(e), recommendations=[])
         plot_message(snakemake.output.figure, f"weight case {case_name}: not computable\n{e}")

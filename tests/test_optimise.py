@@ -198,3 +198,30 @@ def test_pareto_front_of_two_conflicting_objectives():
     assert f.vcr.max() == pytest.approx(400.0, abs=3.0) and f.fde.min() == pytest.approx(0.1, abs=0.01)
     with pytest.raises(InputError, match="'RD' is not in the objective table"):
         pareto_front(t.drop(columns="RD"), ("RD", "fde"), BOUNDS)
+
+
+def test_shared_surrogates_equal_fitting_in_place_and_belong_to_their_table(tmp_path):
+    from wpfts.optimise.rbf import read_networks, write_networks
+    from wpfts.optimise.recommend import fit_surrogates, recommend_profiles
+
+    t = synthetic_table(40)
+    u = (t.alpha1 - 0.95) / 0.1
+    t["Sd_mm"] = 32.0 + 5.0 * u
+    nets = fit_surrogates(t, BOUNDS)
+    assert "Sd_mm" in nets and set(OBJECTIVES) <= set(nets)
+    write_networks(nets, tmp_path / "s.json")
+    back = read_networks(tmp_path / "s.json")
+    P = np.array([[0.96, 0.99], [1.04, 1.01]])
+    for c, n in nets.items():  # JSON keeps every bit
+        assert np.array_equal(back[c](P), n(P)) and back[c].loo_rmse == n.loo_rmse
+    lim = {"Sd_mm": [22.0, 33.0]}
+    a = recommend_profiles(t, {"wt": 1, "vcr": 1}, BOUNDS, seed=2, en15313_limits=lim)
+    b = recommend_profiles(t, {"wt": 1, "vcr": 1}, BOUNDS, seed=2, en15313_limits=lim, surrogates=back)
+    assert a["recommendations"] == b["recommendations"]
+    assert a["loo_rmse_per_objective"] == b["loo_rmse_per_objective"]
+    other = t.assign(alpha1=t.alpha1[::-1].to_numpy())  # other samples: the file does not belong to them
+    with pytest.raises(InputError, match="fitted on other samples"):
+        recommend_profiles(other, {"wt": 1}, BOUNDS, seed=2, surrogates=back)
+    (tmp_path / "bad.json").write_text("{")
+    with pytest.raises(InputError, match="surrogates file"):
+        read_networks(tmp_path / "bad.json")

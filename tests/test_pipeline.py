@@ -25,7 +25,7 @@ BIN = Path(sys.executable).parent
 GEOMETRY = ("results/test/profiles/summary.csv", "results/test/geometry/conicity.csv")
 #: the optimisation's jobs when the objective table changes (7 weight cases; the recommended profiles' own
 #: jobs come after the checkpoint, so a dry run does not list them)
-OPTIMISATION = {"recommend": 7, "recommendations": 1, "verification": 1, "pareto": 1, "report": 1}
+OPTIMISATION = {"surrogates": 1, "recommend": 7, "recommendations": 1, "verification": 1, "pareto": 1, "report": 1}
 
 
 def smk(workdir, *args, check=True):

@@ -44,7 +44,8 @@ set-resources:
   critical_speed: {runtime: 15, mem_mb: 1000}    # 5-30 s (400 km/h down to v_cr)
   rd: {runtime: 10, mem_mb: 1500}                # rigid-flexible run: 5-15 s (track modes, 10 revolutions)
   objective_table: {runtime: 5, mem_mb: 1000}
-  recommend: {runtime: 10, mem_mb: 1000}         # RBF fits (batched leave-one-out) per objective and constraint: ~20 s
+  surrogates: {runtime: 10, mem_mb: 1000}        # one RBF fit (batched leave-one-out) per objective and dimension: ~15 s
+  recommend: {runtime: 10, mem_mb: 1000}         # the weighted objective's RBF fit and PSO: a few s
   recommendations: {runtime: 5, mem_mb: 500}
   recommended_profile: {runtime: 5, mem_mb: 500}
   verification: {runtime: 5, mem_mb: 1000}

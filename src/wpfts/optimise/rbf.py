@@ -10,13 +10,16 @@ basis function and underestimate the error; ``shared/reference/workflow_surrogat
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import json
+import os
+from dataclasses import asdict, dataclass
 from itertools import product
 
 import numpy as np
 from scipy.spatial.distance import cdist
 
 from wpfts.errors import InputError
+from wpfts.files import atomic_path
 
 K_GRID = (0.5, 0.7, 1.0, 1.4, 2.0, 2.8, 4.0, 5.6, 8.0)
 P_GRID = (1, 2, 4, 8)
@@ -134,3 +137,24 @@ def fit_rbf(A, y, bounds) -> RBFNetwork:
     e, k, p, lam = best
     sig, coef = _fit(X, y, k, p, lam)
     return RBFNetwork(X, sig, coef[:-1], float(coef[-1]), lower, upper, k, p, lam, e)
+
+
+_ARRAYS = ("centres", "widths", "weights", "lower", "upper")
+
+
+def write_networks(nets: dict[str, RBFNetwork], path: str | os.PathLike, note: str = "") -> None:
+    """Write fitted networks {name: network} as JSON (every number as Python's repr: read back exactly)."""
+    doc = {"note": note, "networks": {k: {f: (v.tolist() if f in _ARRAYS else v) for f, v in asdict(n).items()}
+                                      for k, n in nets.items()}}
+    with atomic_path(path) as tmp:
+        tmp.write_text(json.dumps(doc, indent=1))
+
+
+def read_networks(path: str | os.PathLike) -> dict[str, RBFNetwork]:
+    """The networks written by :func:`write_networks`."""
+    try:
+        doc = json.loads(open(path).read())
+        return {k: RBFNetwork(**{f: (np.asarray(v, float) if f in _ARRAYS else v) for f, v in n.items()})
+                for k, n in doc["networks"].items()}
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        raise InputError(f"surrogates file '{path}': cannot be read ({e})") from e

@@ -8,7 +8,7 @@ import pandas as pd
 
 from wpfts.errors import InputError
 from wpfts.optimise.pso import recommend
-from wpfts.optimise.rbf import MIN_SAMPLES, fit_rbf
+from wpfts.optimise.rbf import MIN_SAMPLES, RBFNetwork, fit_rbf
 from wpfts.optimise.weights import OBJECTIVES, weighted_objective
 
 
@@ -30,22 +30,45 @@ EN15313 = ("Sh_mm", "Sd_mm", "qR_mm")
 EN14363 = ("Q", "H", "fde", "eta")
 
 
-def feasibility(table: pd.DataFrame, bounds: dict, en15313_limits: dict | None):
+def fit_surrogates(table: pd.DataFrame, bounds: dict) -> dict[str, RBFNetwork]:
+    """One RBF network per objective and per constrained dimension the table has, on its usable samples:
+    they do not depend on the weights, so every weight case and the Pareto front share them."""
+    t = usable_samples(table)
+    A = t[["alpha1", "alpha2"]].to_numpy(float)
+    cols = [c for c in (*OBJECTIVES, *EN15313) if c in t.columns]
+    return {c: fit_rbf(A, t[c].to_numpy(float), bounds) for c in cols}
+
+
+def _surrogate(t: pd.DataFrame, c: str, bounds: dict, surrogates: dict | None) -> RBFNetwork:
+    """The network of column ``c`` from ``surrogates`` (checked to belong to these samples), else fitted."""
+    A = t[["alpha1", "alpha2"]].to_numpy(float)
+    if surrogates is None:
+        return fit_rbf(A, t[c].to_numpy(float), bounds)
+    if c not in surrogates:
+        raise InputError(f"surrogates: no network for '{c}' (fitted on another objective table?)")
+    net = surrogates[c]
+    if net.centres.shape != A.shape or not np.allclose(net.scale(A), net.centres, rtol=0, atol=1e-12):
+        raise InputError(f"surrogates: the network of '{c}' was fitted on other samples than this objective "
+                         "table's")
+    return net
+
+
+def feasibility(table: pd.DataFrame, bounds: dict, en15313_limits: dict | None, surrogates: dict | None = None):
     """A predicate over design points: the RBF surrogates of the EN 15313 dimensions (within
     ``en15313_limits``, {name: [lo, hi]} with None for no limit) and of the EN 14363 quantities (below the
-    limit columns ``Q_limit`` …) all satisfied. Returns (predicate, description of the constraints used)."""
-    A = table[["alpha1", "alpha2"]].to_numpy(float)
+    limit columns ``Q_limit`` …) all satisfied. Returns (predicate, description of the constraints used).
+    ``surrogates``: networks of :func:`fit_surrogates` of the same table (else each is fitted here)."""
     cons, text = [], []
     for c in EN15313:
         if en15313_limits and c in table.columns and c in en15313_limits:
             lo, hi = en15313_limits[c]
-            cons.append((fit_rbf(A, table[c].to_numpy(float), bounds), lo, hi))
+            cons.append((_surrogate(table, c, bounds, surrogates), lo, hi))
             text.append(f"{c} in [{lo}, {hi}]")
     for c in EN14363:
         lim = f"{c}_limit"
         if c in table.columns and lim in table.columns:
             hi = float(table[lim].iloc[0])
-            cons.append((fit_rbf(A, table[c].to_numpy(float), bounds), None, hi))
+            cons.append((_surrogate(table, c, bounds, surrogates), None, hi))
             text.append(f"{c} < {hi:.6g}")
 
     def ok(P):
@@ -62,20 +85,22 @@ def feasibility(table: pd.DataFrame, bounds: dict, en15313_limits: dict | None):
 
 
 def recommend_profiles(table: pd.DataFrame, case: dict, bounds: dict, seed: int,
-                       en15313_limits: dict | None = None, feasible_only: bool = True) -> dict:
+                       en15313_limits: dict | None = None, feasible_only: bool = True,
+                       surrogates: dict | None = None) -> dict:
     """Recommendations for one weight case: surrogate LOO error, adaptive weights, (α1, α2) and predictions.
     With ``feasible_only`` the recommendations come from the region where the surrogates of the EN 15313
-    dimensions and EN 14363 quantities meet their limits (those the table has)."""
+    dimensions and EN 14363 quantities meet their limits (those the table has). ``surrogates``: the
+    per-objective networks of :func:`fit_surrogates` of this table (else they are fitted here)."""
     t = usable_samples(table)
     o, det = weighted_objective(t, case)
     A = t[["alpha1", "alpha2"]].to_numpy(float)
     net = fit_rbf(A, o, bounds)
     lower = [bounds["alpha1"][0], bounds["alpha2"][0]]
     upper = [bounds["alpha1"][1], bounds["alpha2"][1]]
-    ok, constraints = feasibility(t, bounds, en15313_limits) if feasible_only else (None, [])
+    ok, constraints = feasibility(t, bounds, en15313_limits, surrogates) if feasible_only else (None, [])
     recs = recommend(net, lower, upper, seed, feasible=ok)
     present = [c for c in OBJECTIVES if c in t.columns]
-    per_obj = {c: fit_rbf(A, t[c].to_numpy(float), bounds) for c in present}
+    per_obj = {c: _surrogate(t, c, bounds, surrogates) for c in present}
     out = []
     for r in recs:
         pt = np.array([[r.alpha1, r.alpha2]])
@@ -89,7 +114,8 @@ def recommend_profiles(table: pd.DataFrame, case: dict, bounds: dict, seed: int,
             "_surrogate": net, "_feasible": ok}
 
 
-def pareto_front(table: pd.DataFrame, pair, bounds: dict, en15313_limits: dict | None = None, grid: int = 201):
+def pareto_front(table: pd.DataFrame, pair, bounds: dict, en15313_limits: dict | None = None, grid: int = 201,
+                 surrogates: dict | None = None):
     """The Pareto front of two objectives over the design space from their RBF surrogates (dense grid,
     predicted-feasible points only; ``vcr`` maximised, the others minimised). Returns a DataFrame of the
     non-dominated grid points (alpha1, alpha2 and the two predicted objectives), sorted along the front."""
@@ -98,13 +124,12 @@ def pareto_front(table: pd.DataFrame, pair, bounds: dict, en15313_limits: dict |
     for c in pair:
         if c not in t.columns:
             raise InputError(f"Pareto front: objective '{c}' is not in the objective table (not computed)")
-    A = t[["alpha1", "alpha2"]].to_numpy(float)
-    nets = [fit_rbf(A, t[c].to_numpy(float), bounds) for c in pair]
+    nets = [_surrogate(t, c, bounds, surrogates) for c in pair]
     g1 = np.linspace(*bounds["alpha1"], grid)
     g2 = np.linspace(*bounds["alpha2"], grid)
     G1, G2 = np.meshgrid(g1, g2, indexing="ij")
     P = np.column_stack([G1.ravel(), G2.ravel()])
-    ok, _ = feasibility(t, bounds, en15313_limits)
+    ok, _ = feasibility(t, bounds, en15313_limits, surrogates)
     P = P[ok(P)]
     if P.shape[0] == 0:
         return pd.DataFrame(columns=["alpha1", "alpha2", a, b])
