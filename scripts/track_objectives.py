@@ -5,7 +5,8 @@ import numpy as np
 import pandas as pd
 from _helpers import run
 
-from wpfts.assess.track_run import OBJECTIVES, UNITS, displacement_distribution, run_series, track_objectives
+from wpfts.assess.track_run import (OBJECTIVES, REQUIRED, UNITS, displacement_distribution, prepared, run_series,
+                                    track_objectives)
 from wpfts.report.vehicle import plot_track_objectives
 from wpfts.tables import write_csv_table, write_parquet
 from wpfts.vehicle.parameters import DEFAULT_FILE, derived_quantities, load_vehicle
@@ -15,16 +16,17 @@ from wpfts.vehicle.simulate import read_run
 def main(snakemake, log):
     pid = snakemake.wildcards.pid
     path = snakemake.input.run
-    r = read_run(path)
+    r = read_run(path, only=REQUIRED)  # the channels the objectives use (not the bodies' states)
     q0 = derived_quantities(load_vehicle(snakemake.params.vehicle_file or DEFAULT_FILE))[
         "static_wheel_load_N"]
     status, reason = str(r.attrs.get("status", "ok")), str(r.attrs.get("reason", ""))
     row = {"pid": pid, "status": status, "reason": reason}
     if status == "ok":
-        obj = track_objectives(r, q0, name=path, include_spin=snakemake.params.include_spin)
+        pre = prepared(r, path)
+        obj = track_objectives(r, q0, name=path, include_spin=snakemake.params.include_spin, pre=pre)
         row.update(obj)
         centres, dens, n = displacement_distribution(r)
-        plot_track_objectives(run_series(r, path), obj, (centres, dens), snakemake.output.figure,
+        plot_track_objectives(run_series(r, path, pre), obj, (centres, dens), snakemake.output.figure,
                               f"{r.attrs.get('profile', pid)}")
         log.info("%s: %s", pid, ", ".join(f"{k} = {obj[k]:.6g} {UNITS[k]}" for k in OBJECTIVES))
     else:

@@ -67,15 +67,24 @@ def _floor_rms(run: StoredRun, fs: float) -> dict:
     return rms
 
 
+def prepared(run: StoredRun, name: str = "run") -> tuple:
+    """What :func:`track_objectives` and :func:`run_series` both start from — the first wheelset's
+    position, the output rate, its contact fields and in-contact mask, and the floor's 5 s RMS values —
+    computed once when a caller needs both."""
+    s, fs, c, on = _first_wheelset(run, name)
+    return s, fs, c, on, _floor_rms(run, fs)
+
+
 def track_objectives(run: StoredRun, static_wheel_load: float, name: str = "run",
-                     include_spin: bool = False) -> dict:
+                     include_spin: bool = False, pre: tuple | None = None) -> dict:
     """The objectives, limits and flags of a completed run (SI units, :data:`UNITS`).
 
     ``static_wheel_load``: Q0 (N) of the vehicle, for the EN 14363 limits. With ``include_spin`` the wear
     objectives include the spin work |Mz φ| (the paper's Eq. 7 does not; the columns ``wt_spin``,
-    ``wf_spin`` always carry the variant with spin).
+    ``wf_spin`` always carry the variant with spin). ``pre``: :func:`prepared` of this run, if the caller
+    has it.
     """
-    s, fs, c, on = _first_wheelset(run, name)
+    s, fs, c, on, rms = prepared(run, name) if pre is None else pre
     n = on.shape[0]
 
     def patches(v):  # (n, side, patch) -> (n, 4), absent patches NaN (they count as zero)
@@ -92,7 +101,6 @@ def track_objectives(run: StoredRun, static_wheel_load: float, name: str = "run"
     saf = safety_objectives(s, fs, Q[:, 1], Q[:, 0], Y[:, 1], Y[:, 0], Qb[:, :, 1].T, Qb[:, :, 0].T)
     lim = safety_limits(static_wheel_load)
 
-    rms = _floor_rms(run, fs)
     nmv = {p: float(6.0 * np.sqrt(sum(np.percentile(rms[(p, k)], 95) ** 2 for k in ("ax", "ay", "az"))))
            for p in POSITIONS}
     y1 = np.asarray(run["wheelsets/y_rel"], float)[:, 0]
@@ -116,11 +124,12 @@ def displacement_distribution(run: StoredRun, bin_mm: float = 0.1, extent_mm: fl
     return centres, dens, y.size
 
 
-def run_series(run: StoredRun, name: str = "run") -> dict:
+def run_series(run: StoredRun, name: str = "run", pre: tuple | None = None) -> dict:
     """The processed signals behind the objectives, for figures: position of wheelset 1 (m), its Tγ on
     tread and flange (N), the 2 m sliding means (every 0.5 m, centres ``s2m``) of Y/Q per wheel and of ΣY
-    (N), and the weighted floor accelerations' 5 s RMS values (per position and direction)."""
-    s, fs, c, on = _first_wheelset(run, name)
+    (N), and the weighted floor accelerations' 5 s RMS values (per position and direction). ``pre``:
+    :func:`prepared` of this run, if the caller has it."""
+    s, fs, c, on, rms = prepared(run, name) if pre is None else pre
     tg = np.where(on, np.abs(c["Fx"] * c["xi"]) + np.abs(c["Fy"] * c["eta"]), 0.0)
     flange = c["s_wheel"] < FLANGE_BOUNDARY
     Q, Y = lowpass(c["Q"].sum(-1).T, fs), lowpass(c["Y"].sum(-1).T, fs)
@@ -128,4 +137,4 @@ def run_series(run: StoredRun, name: str = "run") -> dict:
     return {"s": s, "tg_tread": np.where(flange, 0.0, tg).sum(axis=(1, 2)),
             "tg_flange": np.where(flange, tg, 0.0).sum(axis=(1, 2)), "s2m": s2m, "yq_right": yq_r,
             "yq_left": sliding_mean(Y[1] / Q[1], s)[1], "H": sliding_mean(Y[0] + Y[1], s)[1],
-            "rms": _floor_rms(run, fs), "fs": fs}
+            "rms": rms, "fs": fs}
