@@ -31,6 +31,10 @@ def test_hilbert_envelope_of_a_modulated_sine():
     env = hilbert_envelope(a * np.sin(2 * np.pi * 5.0 * t))
     inner = slice(1000, -1000)  # away from the record's ends
     assert np.max(np.abs(env[inner] - a[inner])) < 0.01
+    from scipy.signal import hilbert  # the written-out analytic signal is scipy's, odd and even lengths
+
+    for y in (a * np.sin(2 * np.pi * 5.0 * t), np.random.default_rng(1).normal(size=1001)):
+        assert np.allclose(hilbert_envelope(y), np.abs(hilbert(y)), rtol=0, atol=1e-12)
 
 
 def test_critical_speed_matches_constant_speed_runs(model, wrt):

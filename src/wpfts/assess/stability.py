@@ -33,7 +33,7 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.signal import hilbert
+from scipy import fft as sp_fft
 
 from wpfts.errors import InputError
 from wpfts.vehicle import _kernel as K
@@ -98,7 +98,17 @@ def hilbert_envelope(y) -> np.ndarray:
     y = np.asarray(y, float)
     if y.ndim != 1 or y.size < 4:
         raise InputError("Hilbert envelope: needs a 1-D signal of at least 4 samples")
-    return np.abs(hilbert(y))
+    # the analytic signal by the FFT (one-sided spectrum doubled; Marple 1999), as scipy.signal.hilbert does —
+    # written out so the critical-speed job does not import scipy.signal (about 0.4 s per job)
+    n = y.size
+    h = np.zeros(n)
+    h[0] = 1.0
+    if n % 2 == 0:
+        h[n // 2] = 1.0
+        h[1:n // 2] = 2.0
+    else:
+        h[1:(n + 1) // 2] = 2.0
+    return np.abs(sp_fft.ifft(sp_fft.fft(y) * h))
 
 
 @dataclass
