@@ -14,6 +14,7 @@ import json
 import os
 from dataclasses import asdict, dataclass
 from itertools import product
+from pathlib import Path
 
 import numpy as np
 from scipy.spatial.distance import cdist
@@ -153,7 +154,7 @@ def write_networks(nets: dict[str, RBFNetwork], path: str | os.PathLike, note: s
 def read_networks(path: str | os.PathLike) -> dict[str, RBFNetwork]:
     """The networks written by :func:`write_networks`."""
     try:
-        doc = json.loads(open(path).read())
+        doc = json.loads(Path(path).read_text())
         return {k: RBFNetwork(**{f: (np.asarray(v, float) if f in _ARRAYS else v) for f, v in n.items()})
                 for k, n in doc["networks"].items()}
     except (OSError, ValueError, KeyError, TypeError) as e:

@@ -90,8 +90,10 @@ def recommend_profiles(table: pd.DataFrame, case: dict, bounds: dict, seed: int,
     """Recommendations for one weight case: surrogate LOO error, adaptive weights, (α1, α2) and predictions.
     With ``feasible_only`` the recommendations come from the region where the surrogates of the EN 15313
     dimensions and EN 14363 quantities meet their limits (those the table has). ``surrogates``: the
-    per-objective networks of :func:`fit_surrogates` of this table (else they are fitted here)."""
+    per-objective networks of :func:`fit_surrogates` of this table (else they are fitted here, once)."""
     t = usable_samples(table)
+    if surrogates is None:  # one fit per column for the constraints and the predictions alike
+        surrogates = fit_surrogates(t, bounds)
     o, det = weighted_objective(t, case)
     A = t[["alpha1", "alpha2"]].to_numpy(float)
     net = fit_rbf(A, o, bounds)
