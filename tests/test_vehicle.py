@@ -55,25 +55,66 @@ def test_nothing_moves_on_ideal_straight_track(model, wrt):
     assert np.max(np.abs(res.floor_acc)) < 1e-4
 
 
-def test_kinematic_wavelength_of_a_free_wheelset(geo60e2):
-    """Klingel: L = 2π √(r0 b0 / λ) with λ the equivalent conicity at the oscillation's amplitude."""
+@pytest.fixture(scope="module")
+def free_wheelset_run():
+    """A free wheelset (no suspension) started 3 mm off centre on S1002/60E1 at 5 m/s."""
     wrt = wheel_rail_table(track_geometry(wheel_profile("S1002", 1e-4), "60E1", "1:40"))
     ws = single_wheelset()
-    # 5 m/s: the creep forces damp at ~2400 1/s, so the step must be well below the default's 1 ms
-    sim = Simulation(ws, wrt, track_arrays(None, None, 400.0), 5.0, settings=RunSettings(dt=2.5e-4))
+    # 5 m/s: the creep forces damp the rotation about the axle at ~9100 1/s, so the step must be 0.1 ms
+    sim = Simulation(ws, wrt, track_arrays(None, None, 400.0), 5.0, settings=RunSettings(dt=1e-4))
     sim.state[0] = 3e-3
-    res = sim.run(300.0)
-    y = res.y_rel[:, 0]
-    s = res.s
+    return wrt, ws, sim, sim.run(300.0)
+
+
+def test_kinematic_wavelength_of_a_free_wheelset(free_wheelset_run):
+    """Klingel: L = 2π √(r0 b0 / λ) with λ the equivalent conicity at the oscillation's amplitude. The free
+    oscillation decays (creep damping), so each cycle is compared at its own amplitude: within 3 % for every
+    cycle above 0.5 mm (measured: 1.1–1.4 % longer than Klingel's)."""
+    wrt, _, _, res = free_wheelset_run
+    y, s = res.y_rel[:, 0], res.s
     cross = np.flatnonzero((y[:-1] < 0) & (y[1:] >= 0))
     sc = s[cross] - y[cross] * (s[cross + 1] - s[cross]) / (y[cross + 1] - y[cross])
-    L = np.mean(np.diff(sc))
-    amp = 0.5 * (y.max() - y.min())
-    lam = float(harmonic(wrt.y, _dr(wrt), [amp])[0])
     b0 = 0.5 * (wrt.ctab[wrt.y.size // 2, 0, 0, K.CT_ARM] + wrt.ctab[wrt.y.size // 2, 1, 0, K.CT_ARM])
-    L_klingel = 2 * np.pi * np.sqrt(wrt.r_ref * b0 / lam)
-    assert len(sc) >= 3
-    assert L == pytest.approx(L_klingel, rel=0.05)
+    checked = 0
+    for i in range(cross.size - 1):
+        amp = 0.5 * np.ptp(y[cross[i]:cross[i + 1]])
+        if amp < 5e-4:
+            break
+        lam = float(harmonic(wrt.y, _dr(wrt), [amp])[0])
+        L_klingel = 2 * np.pi * np.sqrt(wrt.r_ref * b0 / lam)
+        assert sc[i + 1] - sc[i] == pytest.approx(L_klingel, rel=0.03)
+        checked += 1
+    assert checked >= 10
+
+
+def _whole_cycles(y):
+    """Slice of a record from its first to its last upward zero crossing."""
+    cross = np.flatnonzero((y[:-1] < 0) & (y[1:] >= 0))
+    return slice(cross[0], cross[-1])
+
+
+def test_free_wheelset_rolls_without_net_longitudinal_creep(free_wheelset_run):
+    """The wheelset turns freely about its axle (its rotation is a state), so over a kinematic cycle the two
+    wheels' longitudinal creep forces cancel: their mean sum below 1 % of μN (with the rotation fixed at V/r0
+    it is the rolling-radius difference's creep, not zero); and the rotation speed follows the rolling radii,
+    Ω = V / r̄ with r̄ the mean of the two wheels' radii, within 0.05 % at every sample."""
+    _, ws, sim, res = free_wheelset_run
+    cyc = _whole_cycles(res.y_rel[:, 0])
+    Fx = res.contact("Fx")[:, 0].sum(axis=(1, 2))
+    assert np.all(res.contact("Fx")[:, 0, :, 1] == 0.0)  # tread contact only
+    mu_N = sim.settings.mu * ws.wheel_load
+    assert abs(np.mean(Fx[cyc])) < 0.01 * mu_N
+    rel = res.omega[:, 0] * _radius(sim, res) / res.V - 1
+    assert np.max(np.abs(rel[cyc])) < 5e-4
+    assert np.ptp(res.omega[cyc, 0]) / res.omega[cyc, 0].mean() > 10 * np.max(np.abs(rel[cyc]))  # Ω does vary
+
+
+def _radius(sim, res):
+    """Mean rolling radius of the two wheels at each sample (from the contact table at y_rel)."""
+    w = sim.wrt
+    rr = np.interp(res.y_rel[:, 0], w.y, w.ctab[:, 0, 0, K.CT_R])
+    rl = np.interp(res.y_rel[:, 0], w.y, w.ctab[:, 1, 0, K.CT_R])
+    return 0.5 * (rr + rl)
 
 
 def _dr(wrt):
@@ -203,6 +244,10 @@ def test_objectives_independent_of_the_default_step(model, wrt):
         res = Simulation(model, wrt, track_arrays(lay, irr), V200, settings=RunSettings(dt=dt)).run()
         o = track_objectives(res.stored(), model.wheel_load)
         out.append([o[k] for k in ("wt", "Q", "H", "fde", "eta", "Nmv")])
+        # unpowered, unbraked wheelsets turning freely: each one's net longitudinal creep force stays below
+        # 1 % of μ times the axle load in RMS (measured here 0.1–0.2 %; with the rotation fixed at V/r0: 4–10 %)
+        net = res.contact("Fx").sum(axis=(2, 3))
+        assert np.all(np.sqrt(np.mean(net**2, axis=0)) < 0.01 * RunSettings().mu * 2 * model.wheel_load)
     a, b = np.array(out)
     assert np.all(np.abs(a / b - 1) < 0.005)
 
@@ -230,9 +275,11 @@ def test_step_too_large_for_the_creep_forces_is_refused(model, wrt):
     the run is refused before it starts, naming the setting and the lowest admissible speed."""
     sim = Simulation(model, wrt, track_arrays(None, None, 300.0), V200, settings=RunSettings(dt=1e-3))
     v_limit = sim.creep_rate * 1e-3  # m/s at which λ·dt = 1 for a 1 ms step
-    # C from the S1002/60E2 contact at 54.5 kN: a ≈ 5.5 mm, b ≈ 5.3 mm, C22 ≈ 3.8 on an 1813 kg wheelset
-    assert 9.0 < v_limit < 12.0
-    assert sim.creep_rate / V200 * 1e-3 < 0.25  # the design speed is far inside
+    # C from the S1002/60E2 contact at 54.5 kN (a ≈ 5.5 mm, b ≈ 5.3 mm, C11 ≈ 4.4): the fastest is the
+    # wheelset's rotation about its axle, 2·G·a·b·C11·r0² / Iy with Iy = 112 kg m² (lateral, C22 on the mass:
+    # about 10 m/s for 1 ms)
+    assert 35.0 < v_limit < 45.0
+    assert sim.creep_rate / V200 * RunSettings().dt < 0.5  # the design speed at the default step: inside
     slow = Simulation(model, wrt, track_arrays(None, None, 300.0), 0.9 * v_limit, settings=RunSettings(dt=1e-3))
     with pytest.raises(InputError, match=r"vehicle\.dt_s = 0\.001 s is too large"):
         slow.run(10.0)
@@ -240,13 +287,13 @@ def test_step_too_large_for_the_creep_forces_is_refused(model, wrt):
     dec = Simulation(model, wrt, track_arrays(None, None, 3000.0), 1.5 * v_limit, accel=-1.0,
                      settings=RunSettings(dt=1e-3))
     with pytest.raises(InputError, match="too large for a run down to"):
-        dec.run(duration=10.0)
+        dec.run(duration=25.0)
     dec.run(duration=1.0)  # still above the limit: runs
 
 
 def test_derailment_and_bad_track_are_reported(wrt):
     ws = single_wheelset()
-    sim = Simulation(ws, wrt, track_arrays(None, None, 100.0), 10.0, settings=RunSettings(dt=2.5e-4))
+    sim = Simulation(ws, wrt, track_arrays(None, None, 100.0), 10.0, settings=RunSettings(dt=1e-4))
     sim.state[0] = 0.02
     res = sim.run(50.0)
     assert res.status == "derailed" and "contact table" in res.reason

@@ -149,6 +149,8 @@ class RigidFlexibleRun:
         s_start = rd.margin_m - float(xw.min())
         self.sim = Simulation(model, wrt, track_arrays(None, None, length=L + 2.0), rd.speed, settings=st,
                               s_start=s_start)
+        # the wheelsets' rotation is this model's own state (β, with the OOR angle): their pitch slot stays fixed
+        self.sim.bodies[model.ws, 7] = K.PITCH_FIXED
         # wheelset modes and where the contacts and the primary suspension act on them
         f, Vm = wheelset.modes(rd.wheelset_f_max)
         if f.size == 0:

@@ -8,8 +8,11 @@ on the wheel; small rotations φ roll about X, χ pitch about Y, ψ yaw about Z)
 Arrays
 ------
 ``bodies[nb, 10]``: mass, Ix, Iy, Iz, x offset ahead of the car-body centre, CG height above rail, constant
-external vertical force (N, + down), pitch free (1/0), reference rolling radius (wheelsets, else 0), static
-approach of the wheelset on the rails (m; the wheelset's z is measured from its static equilibrium).
+external vertical force (N, + down), pitch (PITCH_FIXED, PITCH_FREE, or PITCH_ROTOR: a wheelset turning in its
+axle bearings, whose pitch slot holds β, its rotation angle about the axle in the rolling sense beyond the
+nominal V·t/r0, so that its rotation speed is Ω = V/r0 + β̇; the suspension neither sees β nor acts on it),
+reference rolling radius (wheelsets, else 0), static approach of the wheelset on the rails (m; the
+wheelset's z is measured from its static equilibrium).
 ``ws[nw]``: body index of each wheelset (front to rear).
 ``eli[ne, 4]``: parent, child, kind (0 linear spring–damper, 1 lateral bump stop), longitudinal-yaw-only flag.
 ``elf[ne, 15]``: parent attachment (3), child attachment (3) relative to each body's CG in its own frame,
@@ -47,6 +50,8 @@ NPAR = 15
 NF = 13
 # status codes
 OK, DERAILED, DIVERGED, TOO_SLOW = 0, 1, 2, 3
+# pitch kinds of a body (bodies[:, 7])
+PITCH_FIXED, PITCH_FREE, PITCH_ROTOR = 0, 1, 2
 
 
 @njit(cache=True)
@@ -128,6 +133,14 @@ def _suspension(x, V, bodies, eli, elf, rof, bump, work, elforce):
         vyP, vzP, wfP, wcP, wsP = x[nbq + iP], x[nbq + iP + 1], x[nbq + iP + 2], x[nbq + iP + 3], x[nbq + iP + 4]
         yC, zC, fC, cC, sC = x[iC], x[iC + 1], x[iC + 2], x[iC + 3], x[iC + 4]
         vyC, vzC, wfC, wcC, wsC = x[nbq + iC], x[nbq + iC + 1], x[nbq + iC + 2], x[nbq + iC + 3], x[nbq + iC + 4]
+        rotP = bodies[P, 7] > 1.5  # a wheelset's rotation about its axle: not a suspension coordinate
+        rotC = bodies[C, 7] > 1.5
+        if rotP:
+            cP = 0.0
+            wcP = 0.0
+        if rotC:
+            cC = 0.0
+            wcC = 0.0
         # attachment displacements u = (y, z) + θ × p (small rotations), and their rates
         if yawonly == 1:
             uPx = -sP * pPy
@@ -197,7 +210,8 @@ def _suspension(x, V, bodies, eli, elf, rof, bump, work, elforce):
         work[o] += Fy
         work[o + 1] += Fz
         work[o + 2] += ry * Fz - rz * Fy
-        work[o + 3] += rz * Fx - rx * Fz
+        if not rotC:
+            work[o + 3] += rz * Fx - rx * Fz
         work[o + 4] += rx * Fy - ry * Fx
         rx = pPx + (cP * pPz - sP * pPy)
         ry = pPy + (sP * pPx - fP * pPz)
@@ -206,7 +220,8 @@ def _suspension(x, V, bodies, eli, elf, rof, bump, work, elforce):
         work[o] -= Fy
         work[o + 1] -= Fz
         work[o + 2] -= ry * Fz - rz * Fy
-        work[o + 3] -= rz * Fx - rx * Fz
+        if not rotP:
+            work[o + 3] -= rz * Fx - rx * Fz
         work[o + 4] -= rx * Fy - ry * Fx
     # rotational elements (anti-roll bar, secondary yaw stiffness)
     for e in range(rof.shape[0]):
@@ -228,7 +243,8 @@ def _suspension(x, V, bodies, eli, elf, rof, bump, work, elforce):
 
 @njit(cache=True, inline="always")
 def _accelerations(x, dx, V, acc, g, bodies, work):
-    """Rigid-body accelerations from the forces in work (gravity, centripetal and track-frame terms)."""
+    """Rigid-body accelerations from the forces in work (gravity, centripetal and track-frame terms); a
+    rotor's pitch slot (β) takes its axle torque less the nominal rotation's own acceleration (acc / r0)."""
     nb = bodies.shape[0]
     nbq = nb * NQ
     fo = 6 * nb
@@ -247,7 +263,9 @@ def _accelerations(x, dx, V, acc, g, bodies, work):
         dx[nbq + ib] = Fy / m
         dx[nbq + ib + 1] = Fz / m
         dx[nbq + ib + 2] = work[o + 2] / bodies[b, 1]
-        if bodies[b, 7] > 0.5:
+        if bodies[b, 7] > 1.5:  # rotor: Ω̇ = torque / Iy and Ω = V/r0 + β̇
+            dx[nbq + ib + 3] = work[o + 3] / bodies[b, 2] - acc / bodies[b, 8]
+        elif bodies[b, 7] > 0.5:
             dx[nbq + ib + 3] = work[o + 3] / bodies[b, 2]
         else:
             dx[ib + 3] = 0.0
@@ -308,7 +326,8 @@ def rhs(t, x, dx, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, ct_y0, ct_
         Dp = ph - ri
         Dpd = phd - V * dri
         r0 = bodies[b, 8]
-        Om = V / r0
+        betad = x[nbq + ib + 3] if bodies[b, 7] > 1.5 else 0.0  # rotation speed beyond V / r0
+        Om = V / r0 + betad
         psit = psd + V * kap
         for side in range(2):
             sg_ = 1.0 if side == 0 else -1.0
@@ -327,7 +346,7 @@ def rhs(t, x, dx, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, ct_y0, ct_
                 c3 = N ** (1.0 / 3.0)
                 a = c3 * table_value(ctab, i, tt, side, slot, CT_A1)
                 bb = c3 * table_value(ctab, i, tt, side, slot, CT_B1)
-                xi = (r0 - r) / r0 - sg_ * arm * psit / V
+                xi = (r0 - r) / r0 - r * betad / V - sg_ * arm * psit / V
                 vy = yd - r * phd - V * ps
                 vz = zd + sg_ * arm * phd
                 eta = (vy * cg - sg_ * vz * sn) / V
@@ -341,6 +360,7 @@ def rhs(t, x, dx, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, ct_y0, ct_
                 work[o] += Fy
                 work[o + 1] += Fz
                 work[o + 2] += sg_ * arm * Fz - r * Fy
+                work[o + 3] -= r * Fx + sg_ * sn * Mc  # torque about the axle, rolling sense
                 work[o + 4] += -sg_ * arm * Fx + Mc * cg
                 if record:
                     q = rc + ((k * 2 + side) * 2 + slot) * NF
@@ -358,7 +378,7 @@ def rhs(t, x, dx, bodies, ws, eli, elf, rof, bump, trk, trk_ds, ctab, ct_y0, ct_
                     rec[q + F_TG] = -(Fx * xi + Fc * eta + Mc * spin)
                     rec[q + F_Q] = -Fz
                     rec[q + F_Y] = -Fy
-        # gyroscopic moments of the spinning wheelset (spin inertia Iy, angular speed V/r0)
+        # gyroscopic moments of the spinning wheelset (spin inertia Iy, angular speed Ω)
         Iy = bodies[b, 2]
         work[fo + ib + 2] -= Iy * Om * psit
         work[fo + ib + 4] += Iy * Om * phd

@@ -61,8 +61,8 @@ class VehicleModel:
         return self.ws.size
 
 
-def _body(m, inertia, xoff, h, fz=0.0, pitch=True, r0=0.0):
-    return [m, inertia[0], inertia[1], inertia[2], xoff, h, fz, 1.0 if pitch else 0.0, r0, 0.0]
+def _body(m, inertia, xoff, h, fz=0.0, pitch=K.PITCH_FREE, r0=0.0):
+    return [m, inertia[0], inertia[1], inertia[2], xoff, h, fz, float(pitch), r0, 0.0]
 
 
 def vehicle_model(params: VehicleParameters | None = None, floor_height: float | None = None) -> VehicleModel:
@@ -81,7 +81,7 @@ def vehicle_model(params: VehicleParameters | None = None, floor_height: float |
     xb = [lb, -lb]
     xw = [lb + a, lb - a, -lb + a, -lb - a]
     bodies = [_body(mc, Ic, 0.0, hc), _body(mb, Ib, xb[0], hb), _body(mb, Ib, xb[1], hb)]
-    bodies += [_body(mw, Iw, x, hw, pitch=False, r0=r0) for x in xw]
+    bodies += [_body(mw, Iw, x, hw, pitch=K.PITCH_ROTOR, r0=r0) for x in xw]
     eli, elf, rof = [], [], []
     pr, se = p.values["primary"], p.values["secondary"]
     for k in range(4):  # primary: per axlebox, bogie (parent) -> wheelset (child)
@@ -112,7 +112,7 @@ def single_wheelset(mass: float = 1813.0, inertia=(1120.0, 112.0, 1120.0), load_
                     r0: float = 0.46) -> VehicleModel:
     """One free wheelset pressed on the rails by a constant load (no suspension, no car body)."""
     fz = 2 * load_per_wheel - mass * G_ACC
-    bodies = np.array([_body(mass, inertia, 0.0, r0, fz=fz, pitch=False, r0=r0)], float)
+    bodies = np.array([_body(mass, inertia, 0.0, r0, fz=fz, pitch=K.PITCH_ROTOR, r0=r0)], float)
     return VehicleModel(["wheelset1"], bodies, np.array([0]), np.zeros((0, 4), np.int64), np.zeros((0, 15)),
                         np.zeros((0, 6)), np.array([[1.0, 0.0], [2.0, 0.0]]), np.zeros((0, 3)), [],
                         load_per_wheel)

@@ -166,6 +166,12 @@ class RunResult:
         return self._block(2)
 
     @property
+    def omega(self):
+        """(n, wheelset) rotation speed of each wheelset about its axle, rad/s (rolling sense): V/r0 + β̇."""
+        ws = np.asarray(self.meta["wheelset_bodies"], int)
+        return self.V[:, None] / float(self.meta["r_ref"]) + self.qd[:, ws, 3]
+
+    @property
     def y_rel(self):
         o = 3 + 3 * self.nb * K.NQ
         return self.rec[:, o:o + self.nw]
@@ -190,7 +196,7 @@ class RunResult:
     def stored(self) -> "StoredRun":
         """The run as :func:`read_run` would return it from its file (same channel names), without the file."""
         data = {"time/t": self.t, "time/s": self.s, "time/V": self.V, "bodies/q": self.q, "bodies/qd": self.qd,
-                "bodies/qdd": self.qdd, "wheelsets/y_rel": self.y_rel,
+                "bodies/qdd": self.qdd, "wheelsets/y_rel": self.y_rel, "wheelsets/omega": self.omega,
                 **{f"contact/{k}": self.contact(k) for k in CONTACT_FIELDS},
                 **{f"floor/{k}": self.floor_acc[:, :, j] for j, k in enumerate(("ax", "ay", "az"))}}
         return StoredRun(data, {**self.meta, "status": self.status, "reason": self.reason})
@@ -224,8 +230,9 @@ def creep_rate_coefficient(model: VehicleModel, wrt: WheelRailTable, settings: R
     """C (m/s²) of the fastest creep-force decay of the wheelsets, rate λ = C / V (1/s).
 
     In the linear (Kalker) limit the creep forces of the centred wheelset at the static load act as dampers:
-    laterally 2·G·a·b·C22 / V on the wheelset mass, in yaw 2·G·a·b·C11·b0² / V on its yaw inertia — the two
-    fastest eigenvalues of the wheelset's creep dynamics. The explicit RK4 step needs λ·dt well below 2.79
+    laterally 2·G·a·b·C22 / V on the wheelset mass, in yaw 2·G·a·b·C11·b0² / V on its yaw inertia and about
+    the axle 2·G·a·b·C11·r0² / V on its polar inertia — the fastest eigenvalues of the wheelset's creep
+    dynamics (the last is the fastest, about 3.3 times the yaw one for the benchmark wheelset). The explicit RK4 step needs λ·dt well below 2.79
     (its stability limit on the real axis); a nonlinear creep law only saturates, so a too large step shows
     as a spurious, bounded oscillation rather than a divergence — hence the check before a run."""
     i0 = int(np.argmin(np.abs(wrt.y)))
@@ -237,8 +244,10 @@ def creep_rate_coefficient(model: VehicleModel, wrt: WheelRailTable, settings: R
         c11, c22, _, _ = kalker_coefficients(a, b, settings.nu)
         k11, k22 = settings.G * a * b * c11, settings.G * a * b * c22
         for w in model.ws:
-            m, Iz = model.bodies[w, 0], model.bodies[w, 3]
+            m, Iy, Iz = model.bodies[w, 0], model.bodies[w, 2], model.bodies[w, 3]
             C = max(C, 2 * k22 / m, 2 * k11 * c[K.CT_ARM] ** 2 / Iz)
+            if model.bodies[w, 7] == K.PITCH_ROTOR:  # the rotation about the axle: 2·k11·r² / Iy
+                C = max(C, 2 * k11 * c[K.CT_R] ** 2 / Iy)
     return float(C)
 
 
@@ -415,12 +424,15 @@ def write_run(res: RunResult, path: str | os.PathLike, attrs: dict | None = None
             g = f.create_group("bodies")
             g.attrs["names"] = res.body_names
             g.attrs["coordinates"] = ["y", "z", "roll", "pitch", "yaw"]
+            g.attrs["pitch_of_wheelsets"] = "rotation about the axle beyond V t / r0 (rolling sense)"
             for name, data, u in (("q", res.q, "m, m, rad, rad, rad"), ("qd", res.qd, "per s"),
                                   ("qdd", res.qdd, "per s^2")):
                 ds(g, name, data, u, "f4")
             g = f.create_group("wheelsets")
             ds(g, "y_rel", res.y_rel, "m")
-            g.attrs["description"] = "lateral displacement relative to the rails (+ right), front to rear"
+            ds(g, "omega", res.omega, "rad/s")
+            g.attrs["description"] = ("y_rel: lateral displacement relative to the rails (+ right); omega: rotation "
+                                      "speed about the axle (rolling sense); front to rear")
             g = f.create_group("contact")
             g.attrs["layout"] = "(sample, wheelset front to rear, side [right, left], patch slot [0, 1])"
             g.attrs["convention"] = ("forces on the wheel in the contact plane (Fx, Fy, Mz); Q, Y the wheel's force "
