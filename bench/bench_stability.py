@@ -33,8 +33,10 @@ def main(repeat: int = 3):
                                                                          "accel": cs.accel / 2}), settings)
     print(f"deceleration halved ({cs.accel / 2} m/s²): v_cr {half.vcr_kmh:.2f} km/h, change "
           f"{100 * (half.vcr_kmh / r.vcr_kmh - 1):+.2f} % (issue limit 2 %), wall {half.wall_time:.1f} s")
-    for dv in (5.0, -5.0):
-        c = constant_speed_check(model, wrt, r.vcr_kmh + 5.0, r.vcr_kmh + dv, 30.0, cs, settings)
+    print(f"limit cycle near v_cr: {r.mode} mode at {r.frequency_Hz:.2f} Hz, amplitudes (mm) "
+          + ", ".join(f"{k} {v:.2f}" for k, v in r.cycle.get("amplitudes_mm", {}).items()))
+    checks = constant_speed_check(model, wrt, r.vcr_kmh + 5.0, (r.vcr_kmh + 5.0, r.vcr_kmh - 5.0), 30.0, cs, settings)
+    for dv, c in zip((5.0, -5.0), checks):
         print(f"constant {r.vcr_kmh + dv:.1f} km/h for 30 s from the hunting state at {r.vcr_kmh + 5:.1f} km/h: "
               f"envelope {c['envelope_start'] * 1e3:.3f} mm -> {c['envelope_end'] * 1e3:.3f} mm")
     t0 = time.perf_counter()

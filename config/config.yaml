@@ -39,6 +39,8 @@ critical_speed:               # the deceleration method (paper Sect. 3.2.1.2) an
   output_hz: 100.0            # sampling of the decelerating run
   linear_amplitude_mm: 3.0    # amplitude of the harmonic linearisation (equivalent conicity) of the linear model
   linear_speeds_kmh: [50.0, 600.0]   # speed range of the linear stability scan
+  check_delta_kmh: 5.0        # constant-speed check of the baseline and recommendations at v_cr +- this (0: none)
+  check_duration_s: 20.0      # ... held this long at each speed
 
 rd:                           # rigid-flexible model: wheel out-of-roundness growth RD (paper Sect. 3.2.3)
   speed_kmh: null             # null = vehicle.speed_kmh

@@ -72,6 +72,7 @@ properties:
     additionalProperties: false
     properties:
       creep_model: {enum: [fastsim, fastsim_modified, polach, kalker], default: polach}
+      polach_extension: {enum: [null, dry, wet], default: null}
       traction_bound: {enum: [parabolic, elliptic], default: parabolic}
       fastsim_grid:
         type: array
@@ -105,6 +106,8 @@ properties:
         minItems: 2
         maxItems: 2
         default: [50.0, 600.0]
+      check_delta_kmh: {type: number, minimum: 0, maximum: 50, default: 5.0}
+      check_duration_s: {type: number, minimum: 5, default: 20.0}
   rd:
     type: object
     default: {}

@@ -36,6 +36,16 @@ def _fmt(v, c):
     return f"{v * k:.4g}"
 
 
+def _vcr_note(r) -> dict:
+    """The critical speed's limit-cycle mode and frequency and its constant-speed check, for Table 2."""
+    f = r.get("vcr_freq_Hz", np.nan)
+    mode = r.get("vcr_mode", "") or ""
+    conf = r.get("vcr_confirmed", None)
+    check = "–" if conf is None or (isinstance(conf, float) and not np.isfinite(conf)) else (
+        "confirmed" if bool(conf) else "NOT confirmed")
+    return {"v_cr mode": f"{mode} {f:.2f} Hz" if mode and np.isfinite(f) else "–", "v_cr ± δ check": check}
+
+
 def _table(df: pd.DataFrame) -> str:
     return df.to_html(index=False, border=0, classes="t", float_format=lambda v: f"{v:.4g}", na_rep="–")
 
@@ -61,11 +71,11 @@ def main(snakemake, log):
                      "reported as not computable.</p>")
     # Table 2: baseline and each recommendation, simulated (predicted)
     rows = [{"profile": "baseline", "α1": "", "α2": "", **{f"{c} [{UNIT_SCALE[c][1]}]": _fmt(base[c], c) for c in objs},
-             "feasible": bool(base.feasible)}]
+             **_vcr_note(base), "feasible": bool(base.feasible)}]
     for _, r in ver.iterrows():
         rows.append({"profile": r.rid, "α1": f"{r.alpha1:.4f}", "α2": f"{r.alpha2:.4f}",
                      **{f"{c} [{UNIT_SCALE[c][1]}]": f"{_fmt(r[c], c)} ({_fmt(r.get('pred_' + c), c)})" for c in objs},
-                     "feasible": bool(r.feasible)})
+                     **_vcr_note(r), "feasible": bool(r.feasible)})
     parts += ["<h2>Baseline and recommended profiles (simulated; in brackets the surrogate's prediction)</h2>",
               _table(pd.DataFrame(rows))]
     # recommended profiles and conicity

@@ -31,7 +31,9 @@ def main(snakemake, log):
         ok = check_limits(dims, snakemake.params.limits)
         row = {"rid": r.rid, "case": r.case, "region": r.region, "alpha1": r.alpha1, "alpha2": r.alpha2,
                "status": s["status"], **dims.as_mm(), "en15313_ok": all(ok.values()),
-               "safety_ok": bool(s.get("safety_ok", False)), "vcr_status": s.get("vcr_status", "")}
+               "safety_ok": bool(s.get("safety_ok", False)), "vcr_status": s.get("vcr_status", ""),
+               "vcr_mode": s.get("vcr_mode", ""), "vcr_freq_Hz": s.get("vcr_freq_Hz", np.nan),
+               "vcr_confirmed": s.get("vcr_confirmed", None)}
         for c in OBJECTIVE_ORDER:
             if c in s.index:
                 pred = r.get(f"pred_{c}", np.nan)

@@ -110,8 +110,13 @@ def test_run_outputs(test_run):
         assert table[c].notna().all(), c
     assert (table.RD > 0).all() and (table.rd_status == "ok").all()
     # the test config starts the deceleration at 340 km/h: a profile stable there is reported as ">= 340"
-    assert table.vcr_status.isin(["found", "stable_at_v0"]).all() and (table.vcr_status == "found").any()
+    assert table.vcr_status.isin(["found", "found_carbody", "stable_at_v0"]).all()
+    assert table.vcr_status.str.startswith("found").any()
     assert (table.vcr[table.vcr_status == "stable_at_v0"] == 340.0).all() and (table.Q > 0.9 * table.Q0).all()
+    found = table.vcr_status.str.startswith("found")
+    assert table.vcr_mode[found].isin(["bogie", "carbody"]).all() and (table.vcr_freq_Hz[found] > 0).all()
+    base = table[table.sid == -1].iloc[0]  # the baseline's v_cr is checked at constant speed (v_cr ± 5 km/h)
+    assert base.vcr_status != "found" or base.vcr_confirmed in (True, False)
     # the optimisation: every case (those weighing RD too) recommends, and every recommendation is verified
     ver = pd.read_parquet(res / "optimisation" / "verification.parquet")
     recs = pd.read_csv(res / "optimisation" / "recommendations.csv", comment="#")

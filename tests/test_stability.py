@@ -4,8 +4,9 @@ constant-speed runs, its edge cases, and the quasi-linear analysis against Kling
 import numpy as np
 import pytest
 
-from wpfts.assess.stability import (CriticalSpeedSettings, constant_speed_check, critical_speed, hilbert_envelope,
-                                    least_damped, linear_critical_speed)
+from wpfts.assess.stability import (CriticalSpeedSettings, confirm_critical_speed, constant_speed_check,
+                                    critical_speed, hilbert_envelope, least_damped, limit_cycle,
+                                    linear_critical_speed)
 from wpfts.errors import InputError
 from wpfts.geometry.conicity import harmonic
 from wpfts.geometry.layout import track_geometry
@@ -47,10 +48,16 @@ def test_critical_speed_matches_constant_speed_runs(model, wrt):
     i = np.searchsorted(-r.V, -r.vcr_kmh / 3.6)
     assert np.all(r.envelope[i:-100] < 0.5e-3) and r.envelope[i - 5] >= 0.5e-3
     # constant speed from the same hunting state: 5 km/h above v_cr it goes on, 5 km/h below it dies out
-    above = constant_speed_check(model, wrt, r.vcr_kmh + 5, r.vcr_kmh + 5, 20.0, cs)
-    below = constant_speed_check(model, wrt, r.vcr_kmh + 5, r.vcr_kmh - 5, 20.0, cs)
+    above, below = constant_speed_check(model, wrt, r.vcr_kmh + 5, (r.vcr_kmh + 5, r.vcr_kmh - 5), 20.0, cs)
     assert above["envelope_end"] > 2e-3 and above["envelope_end"] == pytest.approx(above["envelope_start"], rel=0.2)
     assert below["envelope_end"] < 0.5e-3 and below["envelope_end"] < 0.2 * below["envelope_start"]
+    # the workflow's check of the same: confirmed, with the end envelopes; the limit cycle is bogie hunting
+    chk = confirm_critical_speed(model, wrt, r)
+    assert chk["vcr_confirmed"] and chk["check_above_mm"] == pytest.approx(above["envelope_end"] * 1e3)
+    assert r.mode == "bogie" and 2.0 < r.frequency_Hz < 8.0
+    # the bogie hunting: the leading wheelset and its bogie carry it, the car body far less
+    amp = r.cycle["amplitudes_mm"]
+    assert amp["wheelset1"] > 0.4 and amp["carbody"] < 0.5 * amp["wheelset1"]
 
 
 def test_edge_cases_are_recorded(model, wrt):
@@ -90,3 +97,14 @@ def test_linear_critical_speed_brackets_a_sign_change(model, wrt):
     below, _ = least_damped(model, wrt, (lin["vcr_lin"] - 2) / 3.6)
     above, _ = least_damped(model, wrt, (lin["vcr_lin"] + 2) / 3.6)
     assert below < 0 < above
+
+
+def test_limit_cycle_frequency_and_mode_of_synthetic_oscillations():
+    t = np.arange(0, 10, 0.01)
+    for f, mode in ((0.8, "carbody"), (4.3, "bogie")):
+        q = np.column_stack([2e-3 * np.sin(2 * np.pi * f * t), 1e-3 * np.sin(2 * np.pi * f * t + 0.3) + 5e-4])
+        c = limit_cycle(t, q, ["carbody", "wheelset1"], 1, t.size - 1, window_s=6.0)
+        assert c["frequency_Hz"] == pytest.approx(f, rel=0.01) and c["mode"] == mode
+        assert c["amplitudes_mm"]["carbody"] == pytest.approx(2.0, rel=0.02)
+        assert c["amplitudes_mm"]["wheelset1"] == pytest.approx(1.0, rel=0.02)  # about its mean
+    assert limit_cycle(t, np.zeros((t.size, 1)), ["w"], 0, t.size - 1)["mode"] == ""

@@ -233,7 +233,7 @@ def _cmd_evaluate(args) -> int:
     from pathlib import Path
 
     from wpfts.assess.cci import gaussian_cci, mbs_cci
-    from wpfts.assess.stability import CriticalSpeedSettings, critical_speed, linear_critical_speed
+    from wpfts.assess.stability import CriticalSpeedSettings, stability_row
     from wpfts.assess.table import OBJECTIVE_ORDER, UNITS
     from wpfts.assess.track_run import displacement_distribution, track_objectives
     from wpfts.files import atomic_path
@@ -264,10 +264,9 @@ def _cmd_evaluate(args) -> int:
         obj["CCI"] = mbs_cci(table.y * 1e3, yc, centres, dens, c.get("window_mm", 0.1))["CCI"]
         extra["CCI_gauss"] = gaussian_cci(table.y * 1e3, yc, c.get("sigma_mm", 2.5), c.get("window_mm", 0.1))
     cs = CriticalSpeedSettings.from_config(cfg.get("critical_speed", {}))
-    v = critical_speed(sim.model, sim.wrt, cs, sim.settings)
-    obj["vcr"] = None if v.vcr_kmh != v.vcr_kmh else v.vcr_kmh
-    lin = linear_critical_speed(sim.model, sim.wrt, cs.linear_amplitude_mm * 1e-3, cs.linear_speeds_kmh, sim.settings)
-    extra.update(vcr_bound=v.bound, vcr_status=v.status, vcr_lin=lin["vcr_lin"], vcr_lin_bound=lin["bound"])
+    vrow, _, _ = stability_row(sim.model, sim.wrt, cs, sim.settings, check=args.check_vcr)
+    obj["vcr"] = None if vrow["vcr"] != vrow["vcr"] else vrow["vcr"]
+    extra.update({k: v for k, v in vrow.items() if k not in ("vcr", "wall_time")})
     from wpfts.flexible.run import prepare_rd_run, rd_row
 
     rd, _, _ = rd_row(prepare_rd_run(wheel, cfg["track_params"], cfg.get("contact", {}), cfg.get("vehicle", {}),
@@ -381,6 +380,9 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--rail", default="60E2", help="rail: 60E1, 60E1_railA, 60E2, EN15302_railA or a file [60E2]")
     e.add_argument("--config", default="config/config.yaml", help="workflow config [config/config.yaml]")
     e.add_argument("--out", required=True, help="output JSON")
+    e.add_argument("--check-vcr", action="store_true",
+                   help="also run the constant-speed check at v_cr ± critical_speed.check_delta_kmh (as the workflow "
+                        "does for the baseline and the recommendations; about 10 s more)")
     e.set_defaults(func=_cmd_evaluate)
     return ap
 

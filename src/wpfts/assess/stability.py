@@ -15,6 +15,10 @@ FFT-based envelope has its end effect, is not used for the decision). Edge cases
   v_low (an upper bound, "≤ v_low");
 * ``derailed`` (or ``diverged``): the run's reason; v_cr NaN.
 
+The limit cycle in the last 4 s before v_cr (:func:`limit_cycle`) names what the method optimises: its
+frequency and the bodies that carry it; below 1.5 Hz it is a car-body mode, not bogie hunting, and the status
+is ``found_carbody`` (v_cr is then the speed at which that slow motion dies out).
+
 Linear: eigenvalues of the model linearised about the centred running state on ideal straight track.
 The wheel–rail geometry enters with its equivalent (harmonically linearised) form: the Jacobian columns of
 the wheelsets' lateral displacements are describing-function gains at the amplitude A (default 3 mm,
@@ -29,6 +33,7 @@ finds and is usually higher.
 
 from __future__ import annotations
 
+import copy
 import time
 from dataclasses import dataclass, field
 
@@ -59,6 +64,8 @@ class CriticalSpeedSettings:
     output_hz: float = 100.0
     linear_amplitude_mm: float = 3.0
     linear_speeds_kmh: tuple = (50.0, 600.0)
+    check_delta_kmh: float = 5.0  # constant-speed check of the baseline and the recommendations at v_cr ± this
+    check_duration_s: float = 20.0
 
     def check(self):
         if not (self.accel < 0 and self.v0_kmh > self.v_low_kmh > 1.0):
@@ -68,6 +75,8 @@ class CriticalSpeedSettings:
             raise InputError("critical speed: the excitation needs amplitude >= 0, length > 0, start >= 0")
         if not (self.threshold_mm > 0 and self.hold_s > 1.0 and self.settle_s >= 0 and self.segment_s >= 1.0):
             raise InputError("critical speed: threshold > 0, hold_s > 1 s, settle_s >= 0, segment_s >= 1 s")
+        if not (self.check_delta_kmh >= 0 and self.check_duration_s >= 5.0):
+            raise InputError("critical speed: check_delta_kmh >= 0 (0: no check) and check_duration_s >= 5 s")
         if not (0 < self.linear_amplitude_mm <= 10):
             raise InputError("critical speed: the linearisation amplitude must lie in (0, 10] mm")
 
@@ -111,10 +120,34 @@ def hilbert_envelope(y) -> np.ndarray:
     return np.abs(sp_fft.ifft(sp_fft.fft(y) * h))
 
 
+#: below this frequency the limit cycle the deceleration run detects is a car-body mode, not bogie hunting
+CARBODY_MODE_HZ = 1.5
+
+
+def limit_cycle(t, q_lat, names, wheelset: int, end: int, window_s: float = 4.0) -> dict:
+    """Frequency and carriers of the oscillation in the ``window_s`` seconds before sample ``end``.
+
+    ``q_lat``: (n, body) lateral displacements; ``wheelset``: the body index of the leading wheelset, whose
+    upward zero crossings (about its window mean) give the frequency. ``amplitudes_mm``: √2 × RMS of each
+    body's lateral displacement about its mean in the window. ``mode``: 'carbody' below
+    :data:`CARBODY_MODE_HZ` (a slow car-body motion, not hunting), else 'bogie' (wheelset/bogie hunting)."""
+    sel = (t > t[end] - window_s) & (t <= t[end])
+    y = q_lat[sel, wheelset] - q_lat[sel, wheelset].mean()
+    ts = t[sel]
+    up = np.flatnonzero((y[:-1] < 0) & (y[1:] >= 0))
+    if up.size < 2:
+        return {"frequency_Hz": float("nan"), "mode": "", "amplitudes_mm": {}}
+    tc = ts[up] - y[up] * (ts[up + 1] - ts[up]) / (y[up + 1] - y[up])
+    f = (up.size - 1) / (tc[-1] - tc[0])
+    dev = q_lat[sel] - q_lat[sel].mean(axis=0)
+    amp = {n: float(np.sqrt(2 * np.mean(dev[:, b] ** 2)) * 1e3) for b, n in enumerate(names)}
+    return {"frequency_Hz": float(f), "mode": "carbody" if f < CARBODY_MODE_HZ else "bogie", "amplitudes_mm": amp}
+
+
 @dataclass
 class CriticalSpeedResult:
     vcr_kmh: float
-    status: str  # found | stable_at_v0 | hunting_at_v_low | derailed | diverged
+    status: str  # found | found_carbody | stable_at_v0 | hunting_at_v_low | derailed | diverged
     reason: str
     t: np.ndarray
     V: np.ndarray
@@ -123,11 +156,22 @@ class CriticalSpeedResult:
     wall_time: float
     settings: CriticalSpeedSettings
     meta: dict = field(default_factory=dict)
+    cycle: dict = field(default_factory=dict)  # :func:`limit_cycle` near v_cr
 
     @property
     def bound(self) -> str:
         """'=' a found value, '>=' a lower bound (stable at V0), '<=' an upper bound, '' none."""
-        return {"found": "=", "stable_at_v0": ">=", "hunting_at_v_low": "<="}.get(self.status, "")
+        return {"found": "=", "found_carbody": "=", "stable_at_v0": ">=", "hunting_at_v_low": "<="}.get(
+            self.status, "")
+
+    @property
+    def mode(self) -> str:
+        """'bogie' (wheelset/bogie hunting), 'carbody' (a car-body mode below 1.5 Hz) or '' (no limit cycle)."""
+        return self.cycle.get("mode", "")
+
+    @property
+    def frequency_Hz(self) -> float:
+        return self.cycle.get("frequency_Hz", float("nan"))
 
 
 def _crossing(t, env, threshold, t_trust):
@@ -157,7 +201,7 @@ def critical_speed(model, wrt, cs: CriticalSpeedSettings | None = None, settings
     s_last = sim.s_start + x[model.ws].min()
     t_exc = max(0.0, (cs.kick_start_m + cs.kick_length_m - s_last) / V0)
     thr = cs.threshold_mm * 1e-3
-    ts, Vs, ys = [], [], []
+    ts, Vs, ys, qs = [], [], [], []
     t0 = time.perf_counter()
     status, reason = "", ""
     while True:
@@ -166,6 +210,7 @@ def critical_speed(model, wrt, cs: CriticalSpeedSettings | None = None, settings
         ts.append(r.t)
         Vs.append(r.V)
         ys.append(r.y_rel[:, 0])
+        qs.append(r.q[:, :, 0])
         t, V, y = np.concatenate(ts), np.concatenate(Vs), np.concatenate(ys)
         if r.status != "ok":
             status, reason = r.status, r.reason
@@ -199,17 +244,24 @@ def critical_speed(model, wrt, cs: CriticalSpeedSettings | None = None, settings
             break
     wall = time.perf_counter() - t0
     env = hilbert_envelope(y) if y.size >= 4 else np.abs(y)
+    cycle = {}
     if status == "found":
         i = _crossing(t, env, thr, t[-1] - 1.0)
         vcr = float(V[i] / KMH)
+        cycle = limit_cycle(t, np.concatenate(qs), model.names, int(model.ws[0]), i)
+        if cycle["mode"] == "carbody":
+            status = "found_carbody"
+            reason += (f"; the oscillation that ends there is a car-body mode at {cycle['frequency_Hz']:.2f} Hz "
+                       f"(below {CARBODY_MODE_HZ} Hz), not bogie hunting")
     elif status == "stable_at_v0":
         vcr = cs.v0_kmh
     elif status == "hunting_at_v_low":
         vcr = cs.v_low_kmh
+        cycle = limit_cycle(t, np.concatenate(qs), model.names, int(model.ws[0]), t.size - 1)
     else:
         vcr = float("nan")
     return CriticalSpeedResult(vcr, status, reason, t, V, y, env, wall, cs,
-                               meta={"t_excitation_end": t_exc, "track": track.description})
+                               meta={"t_excitation_end": t_exc, "track": track.description}, cycle=cycle)
 
 
 # ----------------------------------------------------------------------------------------- linear
@@ -314,28 +366,76 @@ def linear_critical_speed(model, wrt, amplitude: float = 3e-3, speeds_kmh=(50.0,
     return {**out, "vcr_lin": float(0.5 * (a + b)), "bound": "=", "frequency_at_vcr_Hz": float(fb)}
 
 
-def constant_speed_check(model, wrt, from_kmh: float, hold_kmh: float, duration: float = 20.0,
-                         cs: CriticalSpeedSettings | None = None, settings: RunSettings | None = None) -> dict:
-    """Hunting or not at a constant speed: the deceleration run of :func:`critical_speed` is followed down to
-    ``from_kmh`` (on its limit cycle if it hunts there), then held at ``hold_kmh`` for ``duration`` s.
-    Returns the envelope's mean over the first and the last 2 s of the constant-speed part (m) and the run's
-    status."""
+def constant_speed_check(model, wrt, from_kmh: float, holds_kmh, duration: float = 20.0,
+                         cs: CriticalSpeedSettings | None = None, settings: RunSettings | None = None) -> list[dict]:
+    """Hunting or not at constant speeds: the deceleration run of :func:`critical_speed` is followed down to
+    ``from_kmh`` (on its limit cycle if it hunts there), then, from that one state, held at each speed of
+    ``holds_kmh`` for ``duration`` s. Returns per speed the envelope's mean over the first and the last 2 s of
+    the constant-speed part (m) and the run's status."""
     cs = cs or CriticalSpeedSettings()
     base = settings or RunSettings()
     rs = RunSettings(**{**base.__dict__, "output_hz": cs.output_hz})
     V0 = cs.v0_kmh * KMH
     x = model.bodies[:, 4]
-    length = (V0**2 - (from_kmh * KMH) ** 2) / (2 * -cs.accel) + hold_kmh * KMH * duration + (x.max() - x.min()) + 50
+    v_hold = max(holds_kmh) * KMH
+    length = (V0**2 - (from_kmh * KMH) ** 2) / (2 * -cs.accel) + v_hold * duration + (x.max() - x.min()) + 50
     sim = Simulation(model, wrt, kick_track(length, cs.kick_amplitude_mm * 1e-3, cs.kick_start_m, cs.kick_length_m),
                      V0, accel=cs.accel, settings=rs)
     r = sim.run(duration=(from_kmh - cs.v0_kmh) * KMH / cs.accel, chunk_s=10.0)
     if r.status != "ok":
-        return {"status": r.status, "reason": r.reason}
-    sim.rebase(hold_kmh * KMH)
-    r = sim.run(duration=duration, chunk_s=10.0)
-    env = hilbert_envelope(r.y_rel[:, 0])
-    n2 = int(2.0 * cs.output_hz)
-    # the first and last second of the record carry the FFT envelope's end effect: skip them
-    first = float(np.mean(env[int(cs.output_hz):int(cs.output_hz) + n2]))
-    last = float(np.mean(env[-int(cs.output_hz) - n2:-int(cs.output_hz)]))
-    return {"status": r.status, "reason": r.reason, "envelope_start": first, "envelope_end": last}
+        return [{"status": r.status, "reason": r.reason} for _ in holds_kmh]
+    out = []
+    for hold in holds_kmh:
+        held = copy.deepcopy(sim)
+        held.rebase(hold * KMH)
+        r = held.run(duration=duration, chunk_s=10.0)
+        if r.status != "ok":
+            out.append({"status": r.status, "reason": r.reason})
+            continue
+        env = hilbert_envelope(r.y_rel[:, 0])
+        n2 = int(2.0 * cs.output_hz)
+        # the first and last second of the record carry the FFT envelope's end effect: skip them
+        first = float(np.mean(env[int(cs.output_hz):int(cs.output_hz) + n2]))
+        last = float(np.mean(env[-int(cs.output_hz) - n2:-int(cs.output_hz)]))
+        out.append({"status": r.status, "reason": r.reason, "envelope_start": first, "envelope_end": last})
+    return out
+
+
+def confirm_critical_speed(model, wrt, res: CriticalSpeedResult, delta_kmh: float = 5.0, duration: float = 20.0,
+                           settings: RunSettings | None = None) -> dict:
+    """The constant-speed check of a found v_cr: from the decelerating run's state at v_cr + δ, hunting must
+    go on at v_cr + δ (envelope at the end at or above the threshold) and die out at v_cr − δ (below it).
+    Returns the two end envelopes (mm) and ``vcr_confirmed``; an empty dict where v_cr was not found."""
+    if res.status not in ("found", "found_carbody") or not delta_kmh > 0:
+        return {}
+    cs = res.settings
+    above, below = constant_speed_check(model, wrt, res.vcr_kmh + delta_kmh,
+                                        (res.vcr_kmh + delta_kmh, res.vcr_kmh - delta_kmh), duration, cs, settings)
+    thr = cs.threshold_mm * 1e-3
+    ok = above["status"] == "ok" and below["status"] == "ok"
+    return {"check_above_mm": above.get("envelope_end", float("nan")) * 1e3,
+            "check_below_mm": below.get("envelope_end", float("nan")) * 1e3,
+            "vcr_confirmed": bool(ok and above["envelope_end"] >= thr and below["envelope_end"] < thr)}
+
+
+#: units of the columns of :func:`stability_row`
+ROW_UNITS = {"vcr": "km/h", "vcr_lin": "km/h", "f_lin": "Hz", "vcr_freq_Hz": "Hz", "check_above_mm": "mm",
+             "check_below_mm": "mm", "wall_time": "s"}
+
+
+def stability_row(model, wrt, cs: CriticalSpeedSettings, settings: RunSettings, check: bool = False, log=None):
+    """The critical-speed columns of one profile, as the workflow and ``wpfts evaluate`` both report them:
+    the deceleration run's v_cr with its bound, status, reason, limit-cycle mode and frequency; the linear
+    critical speed; with ``check``, the constant-speed check at v_cr ± ``cs.check_delta_kmh``.
+    Returns (row, the deceleration run's result, the linear analysis)."""
+    t0 = time.perf_counter()
+    res = critical_speed(model, wrt, cs, settings, log=log)
+    lin = linear_critical_speed(model, wrt, cs.linear_amplitude_mm * 1e-3, cs.linear_speeds_kmh, settings)
+    row = {"vcr": res.vcr_kmh, "vcr_bound": res.bound, "vcr_status": res.status, "vcr_reason": res.reason,
+           "vcr_mode": res.mode, "vcr_freq_Hz": res.frequency_Hz, "vcr_lin": lin["vcr_lin"],
+           "vcr_lin_bound": lin["bound"], "f_lin": lin["frequency_at_vcr_Hz"]}
+    if check:
+        row.update({"check_above_mm": float("nan"), "check_below_mm": float("nan"), "vcr_confirmed": None,
+                    **confirm_critical_speed(model, wrt, res, cs.check_delta_kmh, cs.check_duration_s, settings)})
+    row["wall_time"] = time.perf_counter() - t0
+    return row, res, lin

@@ -19,6 +19,7 @@ def settings_from_config(contact: dict, vehicle: dict) -> RunSettings:
     return RunSettings(creep_model=contact.get("creep_model", "polach"), mu=contact.get("mu", 0.3),
                        G=contact.get("G_GPa", 82.0) * 1e9, nu=contact.get("nu", 0.28),
                        traction_bound=contact.get("traction_bound", "parabolic"),
+                       polach_extension=contact.get("polach_extension"),
                        fastsim_grid=tuple(contact.get("fastsim_grid", (20, 20))),
                        contact_damping=vehicle.get("contact_damping_kNs_per_m", 50.0) * 1e3,
                        dt=vehicle.get("dt_s", 5e-4), output_hz=vehicle.get("output_hz", 500.0))

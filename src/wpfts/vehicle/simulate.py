@@ -103,7 +103,7 @@ class RunSettings:
     nu: float = 0.28
     traction_bound: str = "parabolic"
     fastsim_grid: tuple[int, int] = (20, 20)
-    polach_extension: bool = False
+    polach_extension: str | None = None  # Polach 2005 set ('dry', 'wet') of the friction's slip dependence
     contact_damping: float = 50e3  # N s/m per wheel at the static load (Hunt–Crossley form)
     dt: float = 5e-4
     output_hz: float = 500.0
@@ -114,6 +114,10 @@ class RunSettings:
     def check(self):
         if self.creep_model not in MODEL_ID:
             raise InputError(f"creep model '{self.creep_model}': one of {', '.join(MODEL_ID)}")
+        if self.polach_extension is not None and (self.creep_model != "polach"
+                                                  or self.polach_extension not in POLACH_2005):
+            raise InputError(f"contact.polach_extension '{self.polach_extension}': one of {', '.join(POLACH_2005)} "
+                             f"(or null), and only with creep_model polach")
         if not (1e-6 <= self.dt <= 2e-3):
             raise InputError(f"vehicle.dt_s = {self.dt!r}: the explicit step must lie in 1e-6 … 2e-3 s")
         if not (self.output_hz * self.dt <= 1.0 and self.output_hz >= 100):
@@ -219,7 +223,7 @@ def _pars(settings: RunSettings, V0, acc, s0, alpha, y_max):
     par[K.P_MODEL] = MODEL_ID[settings.creep_model]
     par[K.P_NX], par[K.P_NY] = settings.fastsim_grid
     par[K.P_BOUND] = BOUNDS[settings.traction_bound]
-    par[K.P_EXT] = 1.0 if settings.polach_extension else 0.0
+    par[K.P_EXT] = 1.0 if settings.polach_extension else 0.0  # the set itself: Simulation.polach_par
     par[K.P_HC_ALPHA] = alpha
     par[K.P_VMIN] = settings.v_min
     par[K.P_YMAX] = y_max
@@ -274,7 +278,7 @@ class Simulation:
         # derailment bound: the configured one, inside the table's lateral range
         self.y_max = min(self.settings.y_max, abs(wrt.y[0]) - wrt.dy, wrt.y[-1] - wrt.dy)
         self.par = _pars(self.settings, speed, accel, self.s_start, alpha, self.y_max)
-        self.polach_par = np.array(POLACH_2005["dry"], float)
+        self.polach_par = np.array(POLACH_2005[self.settings.polach_extension or "dry"], float)
         self.creep_rate = creep_rate_coefficient(model, wrt, self.settings)
         self.state = np.zeros(2 * model.nb * K.NQ)
         self.t = 0.0
