@@ -7,7 +7,7 @@ from snakemake.utils import min_version, validate
 min_version("9.0")
 
 
-# the paper's case; a --configfile given on the command line replaces it (missing keys: schema defaults)
+# the paper's case; a --configfile given on the command line is merged over it key by key (config/README.md)
 configfile: os.path.join(workflow.basedir, "config", "config.yaml")
 
 

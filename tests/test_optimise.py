@@ -225,3 +225,13 @@ def test_shared_surrogates_equal_fitting_in_place_and_belong_to_their_table(tmp_
     (tmp_path / "bad.json").write_text("{")
     with pytest.raises(InputError, match="surrogates file"):
         read_networks(tmp_path / "bad.json")
+
+
+def test_named_weights_on_the_command_line():
+    assert parse_weight_list("wt=25,wf=25,CCI=50") == {"wt": 25.0, "wf": 25.0, "CCI": 50.0}
+    assert parse_weight_list("w=100") == {"w": 100.0}
+    assert parse_weight_list("25,25,0,0,0,0,0,0,0,50,0")["CCI"] == 50.0
+    for bad, msg in (("wt=a", "not name=number"), ("foo=1", "unknown objective"), ("w=1,wt=1", "replaces wt"),
+                     ("wt=0", "all weights are zero"), ("1,2", "11")):
+        with pytest.raises(InputError, match=msg):
+            parse_weight_list(bad)

@@ -26,10 +26,11 @@ from __future__ import annotations
 import numpy as np
 
 from wpfts.errors import InputError
+from wpfts.profiles.en13715 import TREAD_FLANGE_BOUNDARY_M
 
 DY_WINDOW_MM = 0.1
 DYC_FLOOR = 1e-3
-TREAD_BOUNDARY_MM = -26.0
+TREAD_BOUNDARY_MM = TREAD_FLANGE_BOUNDARY_M * 1e3
 
 
 def contact_movement(y_mm, yc_mm, window_mm: float = DY_WINDOW_MM):

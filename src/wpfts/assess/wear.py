@@ -13,8 +13,8 @@ from __future__ import annotations
 import numpy as np
 
 from wpfts.errors import InputError
+from wpfts.profiles.en13715 import TREAD_FLANGE_BOUNDARY_M as FLANGE_BOUNDARY
 
-FLANGE_BOUNDARY = -0.026  # m, lateral wheel position C1*
 K_SHEAR = 300e6  # Pa, yield limit in cyclic shear
 
 

@@ -51,11 +51,25 @@ def weight_vector(case: dict) -> np.ndarray:
 
 
 def parse_weight_list(text: str) -> dict:
-    """A case from a comma-separated list of eleven weights in the order of :data:`OBJECTIVES`."""
+    """A case from a comma-separated list: eleven weights in the order of :data:`OBJECTIVES`, or named
+    weights ``wt=25,wf=25,CCI=50`` (objectives not named weigh 0; ``w`` is the total wear wt + wf)."""
+    if "=" in text:
+        case = {}
+        for item in text.split(","):
+            name, sep, val = item.partition("=")
+            name = name.strip()
+            try:
+                case[name] = float(val)
+            except ValueError as e:
+                raise InputError(f"weights '{text}': '{item}' is not name=number") from e
+            if not sep or not name:
+                raise InputError(f"weights '{text}': '{item}' is not name=number")
+        weight_vector(case)
+        return case
     try:
         vals = [float(v) for v in text.split(",")]
     except ValueError as e:
-        raise InputError(f"weights '{text}': not a comma-separated list of numbers") from e
+        raise InputError(f"weights '{text}': not a comma-separated list of numbers (or name=number pairs)") from e
     if len(vals) != len(OBJECTIVES):
         raise InputError(f"weights '{text}': {len(vals)} values, expected {len(OBJECTIVES)} "
                          f"({', '.join(OBJECTIVES)})")

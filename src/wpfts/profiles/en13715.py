@@ -23,6 +23,8 @@ Y_F1 = -39.764473993
 Y_E1 = -38.426669071
 Y_D1 = -35.0
 Y_C1 = -26.0
+#: the method's flange/tread boundary: the wheel's lateral position of point C1 (Ye et al. 2021, C1*), m
+TREAD_FLANGE_BOUNDARY_M = Y_C1 * 1e-3
 Y_B1 = 32.15796
 Y_END = 60.0
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from wpfts.assess.cci import contact_movement, tread_boundary_displacement
+from wpfts.assess.cci import TREAD_BOUNDARY_MM, contact_movement, tread_boundary_displacement
 from wpfts.report.figures import new_figure, save
 
 
@@ -18,7 +18,7 @@ def plot_cci(y_mm, yc_mm, path, sigma_mm: float = 2.5, title: str = "", cci: flo
     phi = np.exp(-0.5 * (y_mm / sigma_mm) ** 2) / (np.sqrt(2 * np.pi) * sigma_mm)
     fig, axes = new_figure(4, 1, height=9.0, sharex=True)
     axes[0].plot(y_mm, yc_mm, lw=0.9)
-    axes[0].axhline(-26.0, color="k", lw=0.5, ls="--")
+    axes[0].axhline(TREAD_BOUNDARY_MM, color="k", lw=0.5, ls="--")
     axes[0].set_ylabel("contact on wheel y_C (mm)")
     try:
         yb = tread_boundary_displacement(y_mm, yc_mm)
