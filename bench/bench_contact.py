@@ -7,7 +7,8 @@ import time
 import numpy as np
 
 from wpfts.contact import creep_forces
-from wpfts.contact.creep import MODEL_ID, TABLE, creep_batch
+from wpfts.contact.creep import MODEL_ID, creep_batch, law_data
+from wpfts.contact.exact import exact_rolling
 
 
 def batch_time(model, n, repeat=7, nx=20, ny=20):
@@ -22,7 +23,7 @@ def batch_time(model, n, repeat=7, nx=20, ny=20):
     V = np.full(n, 55.0)
     par = np.array([1.0, 1.0, 0.0, 1.0, 0.0])
     out = np.empty((n, 3))
-    args = (MODEL_ID[model], a, b, N, mu, 82e9, 0.28, xi, eta, phi, V, nx, ny, 0, par, False, TABLE, out)
+    args = (MODEL_ID[model], a, b, N, mu, 82e9, 0.28, xi, eta, phi, V, nx, ny, 0, par, False, law_data(model), out)
     creep_batch(*args)  # warm-up
     runs = []
     for _ in range(repeat):
@@ -40,7 +41,22 @@ def python_call_time(model, repeat=2000):
     return (time.perf_counter() - t) / repeat
 
 
+def exact_time(grid, repeat=5):
+    """Kalker's exact theory, one combined case with partial slip and spin (median wall time, s)."""
+    exact_rolling(6e-3, 4e-3, 8e4, 1e-3, 1e-3, 0.5, grid=(grid, grid))  # warm-up (compile, FFT plans)
+    runs = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        exact_rolling(6e-3, 4e-3, 8e4, 1e-3, 1e-3, 0.5, grid=(grid, grid))
+        runs.append(time.perf_counter() - t)
+    return statistics.median(runs)
+
+
 def main():
+    for g, rep in ((40, 7), (100, 3)):
+        print(f"exact theory {g}x{g}, one combined case (xi 1e-3, eta 1e-3, phi 0.5 /m): median {exact_time(g, rep):.3f} s")
+    t_tb = batch_time("table", 1000000)
+    print(f"exact-theory table, compiled loop: median {t_tb * 1e6:.3f} us per call")
     t_fs = batch_time("fastsim", 20000)
     t_po = batch_time("polach", 1000000)
     t_ka = batch_time("kalker", 1000000)

@@ -71,7 +71,7 @@ properties:
     default: {}
     additionalProperties: false
     properties:
-      creep_model: {enum: [fastsim, fastsim_modified, polach, kalker], default: polach}
+      creep_model: {enum: [table, fastsim, fastsim_modified, polach, kalker], default: table}
       polach_extension: {enum: [null, dry, wet], default: null}
       traction_bound: {enum: [parabolic, elliptic], default: parabolic}
       fastsim_grid:

@@ -18,7 +18,7 @@ wheelset:
   r0_mm: 460.0
 
 contact:
-  creep_model: polach
+  creep_model: table
   traction_bound: parabolic
   fastsim_grid: [20, 20]
   mu: 0.3

@@ -254,13 +254,14 @@ def test_objectives_independent_of_the_default_step(model, wrt):
 
 def test_flange_contact_results_independent_of_the_finer_step(model, wrt):
     """A tight curve in cant deficiency (R 2500 m, 60 mm at 200 km/h: flange contact) needs the finer step
-    (docs/model.md §15): 0.25 ms and half of it agree within 1 % on these run measures (at the default
-    0.5 ms the maximum Q differs by 2 %, H and fde by 3 %)."""
+    (docs/model.md §15): with the default (tabulated exact) creep law 0.125 ms and half of it agree within
+    1 % on these run measures (measured ≤ 0.4 %; 0.25 ms against 0.125 ms: the one flange impact's peak Q
+    differs by 9 %, everything else within 0.4 %)."""
     lay = design_layout([{"radius_m": 2500.0, "transition_m": 200.0, "circular_m": 200.0,
                           "superelevation_mm": 60.0}], 200.0)
     irr = synthesise("tbt3352", lay.length, 0.25, (2.0, 200.0), seed=5)
     out = []
-    for dt in (2.5e-4, 1.25e-4):
+    for dt in (1.25e-4, 6.25e-5):
         sim = Simulation(model, wrt, track_arrays(lay, irr), V200, settings=RunSettings(dt=dt))
         res = sim.run()
         Q = res.contact("Q")[:, 0].sum(-1)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 
 from wpfts import __version__
@@ -122,13 +123,66 @@ def _cmd_conicity(args) -> int:
     return 0
 
 
-def _cmd_creep(args) -> int:
-    from wpfts.contact import creep_forces
+CREEP_CASE_COLUMNS = ("a_m", "b_m", "N_N", "xi", "eta", "phi_per_m")
 
-    r = creep_forces(args.model, args.a, args.b, args.normal, args.xi, args.eta, args.phi, mu=args.mu, G=args.G,
-                     nu=args.nu, V=args.speed, nx=args.nx, ny=args.ny, bound=args.bound,
-                     polach_extension=args.polach_2005)
-    out = {"Fx": float(r.Fx[0]), "Fy": float(r.Fy[0]), "Mz": float(r.Mz[0])}
+
+def _creep_one(model, args, a, b, N, xi, eta, phi, mu, G, nu):
+    """(Fx, Fy, Mz) of the rail on the wheel for one contact by ``model`` (exact or a creep law)."""
+    from wpfts.contact import creep_forces
+    from wpfts.contact.exact import exact_rolling
+
+    if model == "exact":
+        r = exact_rolling(a, b, N, xi, eta, phi, mu=mu, G=G, nu=nu, grid=(args.nx or 50, args.ny or 50))
+        return r.Fx, r.Fy, r.Mz
+    r = creep_forces(model, a, b, N, xi, eta, phi, mu=mu, G=G, nu=nu, V=args.speed, nx=args.nx or 20,
+                     ny=args.ny or 20, bound=args.bound, polach_extension=args.polach_2005)
+    return float(r.Fx[0]), float(r.Fy[0]), float(r.Mz[0])
+
+
+def _creep_cases(args) -> int:
+    """Batch mode: one contact per row of --cases, forces written to --out (CSV)."""
+    import pandas as pd
+
+    from wpfts.files import atomic_path
+
+    if not args.out:
+        raise InputError("creep --cases: --out OUT.csv is required")
+    try:
+        cases = pd.read_csv(args.cases, comment="#")
+    except (OSError, ValueError) as e:
+        raise InputError(f"creep --cases '{args.cases}': cannot be read ({e})") from e
+    missing = [c for c in CREEP_CASE_COLUMNS if c not in cases.columns]
+    if missing:
+        raise InputError(f"creep --cases '{args.cases}': missing column(s) {', '.join(missing)} (needs "
+                         f"{', '.join(CREEP_CASE_COLUMNS)}; optional mu, G_Pa, nu)")
+    rows = []
+    for k, r in cases.iterrows():
+        mu = float(r["mu"]) if "mu" in cases.columns else args.mu
+        G = float(r["G_Pa"]) if "G_Pa" in cases.columns else args.G
+        nu = float(r["nu"]) if "nu" in cases.columns else args.nu
+        try:
+            rows.append(_creep_one(args.model, args, *(float(r[c]) for c in CREEP_CASE_COLUMNS), mu, G, nu))
+        except InputError as e:
+            raise InputError(f"creep --cases '{args.cases}', row {k + 1}: {e}") from e
+    out = cases.copy()
+    out[["Fx_N", "Fy_N", "Mz_Nm"]] = rows
+    with atomic_path(args.out) as tmp:
+        with open(tmp, "w") as f:
+            f.write(f"# creep forces by {args.model}: forces of the rail on the wheel, contact-plane axes\n")
+            out.to_csv(f, index=False)
+    print(f"{len(out)} contacts by {args.model} written to {args.out}")
+    return 0
+
+
+def _cmd_creep(args) -> int:
+    if args.cases:
+        return _creep_cases(args)
+    need = [k for k in ("a", "b", "normal", "xi", "eta", "phi") if getattr(args, k) is None]
+    if need:
+        raise InputError(f"creep: give --{', --'.join(need)} (or a batch with --cases IN.csv --out OUT.csv)")
+    Fx, Fy, Mz = _creep_one(args.model, args, args.a, args.b, args.normal, args.xi, args.eta, args.phi, args.mu,
+                            args.G, args.nu)
+    out = {"Fx": float(Fx), "Fy": float(Fy), "Mz": float(Mz)}
     if args.json:
         print(json.dumps(out))
     else:
@@ -297,8 +351,17 @@ def _track_args(p):
     p.add_argument("--step", type=float, default=0.05, help="lateral displacement step, mm [0.05]")
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse that takes negative numbers in scientific notation as values (``--eta -1e-3``), as users type
+    them; argparse's own pattern only knows ``-1`` and ``-0.5``."""
+
+    def __init__(self, *a, **k):
+        super().__init__(*a, **k)
+        self._negative_number_matcher = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="wpfts", description="WPFTS-open: wheel profile fine-tuning tools.")
+    ap = _Parser(prog="wpfts", description="WPFTS-open: wheel profile fine-tuning tools.")
     ap.add_argument("--version", action="version", version=f"wpfts {__version__}")
     sub = ap.add_subparsers(dest="command", metavar="COMMAND")
 
@@ -329,23 +392,30 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--json", action="store_true", help="print JSON {amplitude_mm, annex_b, harmonic, regression, ...}")
     c.set_defaults(func=_cmd_conicity)
 
-    k = sub.add_parser("creep", help="creep forces of one contact (Kalker linear, FASTSIM, Polach), SI units",
-                       description="Creep forces Fx, Fy and spin moment Mz that the rail exerts on the wheel.")
-    k.add_argument("--a", type=float, required=True, help="semi-axis along the rolling direction, m")
-    k.add_argument("--b", type=float, required=True, help="lateral semi-axis, m")
-    k.add_argument("--normal", type=float, required=True, help="normal force, N")
-    k.add_argument("--xi", type=float, required=True, help="longitudinal creepage")
-    k.add_argument("--eta", type=float, required=True, help="lateral creepage")
-    k.add_argument("--phi", type=float, required=True, help="spin creepage, 1/m")
+    k = sub.add_parser("creep", help="creep forces of contacts (Kalker exact or linear, FASTSIM, Polach), SI units",
+                       description="Creep forces Fx, Fy and spin moment Mz that the rail exerts on the wheel: one "
+                                   "contact from the options, or a batch from --cases IN.csv (columns "
+                                   "a_m,b_m,N_N,xi,eta,phi_per_m; optional mu,G_Pa,nu) to --out OUT.csv.")
+    k.add_argument("--a", type=float, help="semi-axis along the rolling direction, m")
+    k.add_argument("--b", type=float, help="lateral semi-axis, m")
+    k.add_argument("--normal", type=float, help="normal force, N")
+    k.add_argument("--xi", type=float, help="longitudinal creepage")
+    k.add_argument("--eta", type=float, help="lateral creepage")
+    k.add_argument("--phi", type=float, help="spin creepage, 1/m")
     k.add_argument("--mu", type=float, default=0.3, help="friction coefficient [0.3]")
     k.add_argument("--G", type=float, default=82e9, help="shear modulus, Pa [82e9]")
     k.add_argument("--nu", type=float, default=0.28, help="Poisson's ratio [0.28]")
-    k.add_argument("--model", required=True, choices=["fastsim", "fastsim_modified", "polach", "kalker"])
+    k.add_argument("--model", required=True,
+                   choices=["exact", "table", "fastsim", "fastsim_modified", "polach", "kalker"],
+                   help="exact: Kalker's exact theory (steady rolling, half-space); table: its tabulated form, the "
+                        "vehicle loop's law (docs/model.md §8)")
     k.add_argument("--bound", default="parabolic", choices=["parabolic", "elliptic"], help="FASTSIM traction bound")
-    k.add_argument("--nx", type=int, default=20, help="FASTSIM elements along x [20]")
-    k.add_argument("--ny", type=int, default=20, help="FASTSIM strips across y [20]")
+    k.add_argument("--nx", type=int, default=None, help="elements along x [FASTSIM 20, exact 50]")
+    k.add_argument("--ny", type=int, default=None, help="strips/elements across y [FASTSIM 20, exact 50]")
     k.add_argument("--speed", type=float, default=None, help="rolling speed, m/s (Polach 2005 extension)")
     k.add_argument("--polach-2005", default=None, choices=["dry", "wet"], help="Polach 2005 parameter set")
+    k.add_argument("--cases", default=None, help="batch input CSV (one contact per row)")
+    k.add_argument("--out", default=None, help="batch output CSV: the input columns and Fx_N, Fy_N, Mz_Nm")
     k.add_argument("--json", action="store_true", help='print {"Fx": ..., "Fy": ..., "Mz": ...}')
     k.set_defaults(func=_cmd_creep)
 
@@ -353,7 +423,8 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Weighted objective (Eqs. 16-18), RBF surrogate, PSO and a dense-grid check.")
     r.add_argument("--table", required=True, help="objective table (.parquet or .csv): alpha1, alpha2, objectives")
     w = r.add_mutually_exclusive_group(required=True)
-    w.add_argument("--weights", help="eleven manual weights: wt,wf,fsu,Q,H,fde,eta,vcr,Nmv,CCI,RD")
+    w.add_argument("--weights", help="manual weights: eleven numbers in the order wt,wf,fsu,Q,H,fde,eta,vcr,Nmv,CCI,RD "
+                                     "or named, e.g. wt=25,wf=25,CCI=50 (w = wt + wf)")
     w.add_argument("--case", help="a named weight case of --config")
     r.add_argument("--config", default="config/config.yaml",
                    help="config with weights.cases and profiles.en15313_limits [config/config.yaml]")

@@ -5,7 +5,8 @@ Models (selectable by name, e.g. from config ``contact.creep_model``):
 * ``kalker``: Kalker's linear theory (unbounded; valid at small creepage only);
 * ``fastsim``: FASTSIM (Kalker 1982), parabolic or elliptic traction bound, nx × ny grid;
 * ``fastsim_modified``: FASTSIM with the creep-slope reduction of Spiryagin et al. (2013);
-* ``polach``: Polach's method with spin (1999); with ``polach_extension`` the 2005 law with falling friction.
+* ``polach``: Polach's method with spin (1999); with ``polach_extension`` the 2005 law with falling friction;
+* ``table``: Kalker's exact theory, tabulated (:mod:`wpfts.contact.table`) and interpolated.
 
 Conventions (``docs/conventions.md``): creepages ξ (longitudinal), η (lateral) are the rigid slip velocity of
 the wheel relative to the rail divided by the rolling speed; spin φ in 1/m; the returned Fx, Fy (N) and Mz
@@ -24,10 +25,35 @@ from numba import njit
 from wpfts.contact.fastsim import ELLIPTIC, PARABOLIC, fastsim_kernel, spiryagin_factor
 from wpfts.contact.kalker import TABLE, kalker_kernel
 from wpfts.contact.polach import polach_kernel
+from wpfts.contact.table import table_kernel
 from wpfts.errors import InputError
 
-CREEP_MODELS = ("kalker", "fastsim", "fastsim_modified", "polach")
+CREEP_MODELS = ("kalker", "fastsim", "fastsim_modified", "polach", "table")
 MODEL_ID = {name: k for k, name in enumerate(CREEP_MODELS)}
+_NO_TABLE = (np.zeros((2, 2, 2, 2, 3)), np.ones(8))
+_TABLE_DATA: list = []
+
+
+def check_table_nu(model: str, nu: float) -> None:
+    """The tabulated law holds for the table's Poisson's ratio only."""
+    if model == "table":
+        from wpfts.contact.table import SPEC
+
+        if abs(nu - SPEC["nu"]) > 1e-9:
+            raise InputError(f"creep model 'table': built for Poisson's ratio {SPEC['nu']}, got nu = {nu!r}; use "
+                             f"another contact.creep_model or rebuild the table (python -m wpfts.contact.build_table)")
+
+
+def law_data(model: str) -> tuple:
+    """The arrays the compiled laws read: (Kalker's coefficient table, creep-table values, creep-table axes);
+    the exact-theory table is loaded (and checked) only for ``model == 'table'``."""
+    if model != "table":
+        return (TABLE, *_NO_TABLE)
+    if not _TABLE_DATA:
+        from wpfts.contact.table import load_table
+
+        _TABLE_DATA.extend(load_table())
+    return (TABLE, *_TABLE_DATA)
 BOUNDS = {"parabolic": PARABOLIC, "elliptic": ELLIPTIC}
 
 #: modified FASTSIM parameters k0, α∞, β (Spiryagin et al. 2013 via the CONTACT user guide)
@@ -37,9 +63,12 @@ POLACH_2005 = {"dry": (1.00, 0.40, 0.55, 0.40, 0.60), "wet": (0.30, 0.10, 0.30, 
 
 
 @njit(cache=True)
-def creep_kernel(model, a, b, N, mu, G, nu, xi, eta, phi, V, nx, ny, bound, polach_par, extended, table):
-    """(Fx, Fy, Mz) of one contact for model id ``model`` (see MODEL_ID); for the compiled vehicle loop."""
-    c = kalker_kernel(a, b, nu, table)
+def creep_kernel(model, a, b, N, mu, G, nu, xi, eta, phi, V, nx, ny, bound, polach_par, extended, law):
+    """(Fx, Fy, Mz) of one contact for model id ``model`` (see MODEL_ID); for the compiled vehicle loop.
+    ``law``: :func:`law_data`."""
+    if model == 4:
+        return table_kernel(a, b, N, mu, G, xi, eta, phi, law[1], law[2])
+    c = kalker_kernel(a, b, nu, law[0])
     if model == 0:
         ab = a * b
         r = np.sqrt(ab)
@@ -57,10 +86,10 @@ def creep_kernel(model, a, b, N, mu, G, nu, xi, eta, phi, V, nx, ny, bound, pola
 
 
 @njit(cache=True)
-def creep_batch(model, a, b, N, mu, G, nu, xi, eta, phi, V, nx, ny, bound, polach_par, extended, table, out):
+def creep_batch(model, a, b, N, mu, G, nu, xi, eta, phi, V, nx, ny, bound, polach_par, extended, law, out):
     for i in range(a.size):
         out[i, 0], out[i, 1], out[i, 2] = creep_kernel(model, a[i], b[i], N[i], mu[i], G, nu, xi[i], eta[i],
-                                                       phi[i], V[i], nx, ny, bound, polach_par, extended, table)
+                                                       phi[i], V[i], nx, ny, bound, polach_par, extended, law)
 
 
 @dataclass
@@ -117,6 +146,7 @@ def creep_forces(model: str, a, b, N, xi, eta, phi, mu=0.3, G: float = 82e9, nu:
         raise InputError(f"creep forces: G must be positive, got {G!r}")
     if not 0 <= nu <= 0.5:
         raise InputError(f"creep forces: Poisson's ratio must be in [0, 0.5], got {nu!r}")
+    check_table_nu(model, nu)
     extended = polach_extension is not None
     if extended:
         if model != "polach" or polach_extension not in POLACH_2005:
@@ -132,7 +162,7 @@ def creep_forces(model: str, a, b, N, xi, eta, phi, mu=0.3, G: float = 82e9, nu:
     par = np.asarray(POLACH_2005[polach_extension] if extended else (1.0, 1.0, 0.0, 1.0, 0.0), dtype=float)
     out = np.empty((a_.size, 3))
     creep_batch(MODEL_ID[model], a_, b_, N_, mu_, float(G), float(nu), xi_, eta_, phi_, V_, int(nx), int(ny),
-                BOUNDS[bound], par, extended, TABLE, out)
+                BOUNDS[bound], par, extended, law_data(model), out)
     shape = arrs[0].shape
     res = CreepResult(out[:, 0].reshape(shape), out[:, 1].reshape(shape), out[:, 2].reshape(shape))
     if distributions:

@@ -16,7 +16,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from wpfts.assess.usfd import STEEL_DENSITY, usfd_wear_rate
-from wpfts.contact.kalker import TABLE as KALKER_TABLE
 from wpfts.errors import InputError
 from wpfts.flexible import _kernel as FK
 from wpfts.flexible.oor import OOR
@@ -198,7 +197,7 @@ class RigidFlexibleRun:
         s = self.sim
         m = s.model
         return (s.bodies, m.ws, m.eli, m.elf, m.rof, m.bump, s.track.table, s.track.ds, s.wrt.ctab, s.wrt.y0,
-                s.wrt.dy, s.par, s.polach_par, KALKER_TABLE, self._margs)
+                s.wrt.dy, s.par, s.polach_par, s.law, self._margs)
 
     def derivative(self, x=None, t=0.0, record=False):
         x = self.state if x is None else x

@@ -16,7 +16,7 @@ from wpfts.vehicle.simulate import RunSettings, Simulation, track_arrays
 
 def settings_from_config(contact: dict, vehicle: dict) -> RunSettings:
     """Run settings from the config's ``contact`` and ``vehicle`` sections (units as in config)."""
-    return RunSettings(creep_model=contact.get("creep_model", "polach"), mu=contact.get("mu", 0.3),
+    return RunSettings(creep_model=contact.get("creep_model", "table"), mu=contact.get("mu", 0.3),
                        G=contact.get("G_GPa", 82.0) * 1e9, nu=contact.get("nu", 0.28),
                        traction_bound=contact.get("traction_bound", "parabolic"),
                        polach_extension=contact.get("polach_extension"),

@@ -16,8 +16,7 @@ import h5py
 import numpy as np
 from scipy.interpolate import CubicSpline
 
-from wpfts.contact.creep import BOUNDS, MODEL_ID, POLACH_2005
-from wpfts.contact.kalker import TABLE as KALKER_TABLE
+from wpfts.contact.creep import BOUNDS, MODEL_ID, POLACH_2005, check_table_nu, law_data
 from wpfts.contact.kalker import kalker_coefficients
 from wpfts.errors import InputError
 from wpfts.files import H5_LOCKING, atomic_path
@@ -97,7 +96,7 @@ def track_arrays(layout: TrackLayout | None = None, irregularities: Irregulariti
 class RunSettings:
     """Numerical and contact settings of a run (SI)."""
 
-    creep_model: str = "polach"
+    creep_model: str = "table"
     mu: float = 0.3
     G: float = 82e9
     nu: float = 0.28
@@ -114,6 +113,7 @@ class RunSettings:
     def check(self):
         if self.creep_model not in MODEL_ID:
             raise InputError(f"creep model '{self.creep_model}': one of {', '.join(MODEL_ID)}")
+        check_table_nu(self.creep_model, self.nu)
         if self.polach_extension is not None and (self.creep_model != "polach"
                                                   or self.polach_extension not in POLACH_2005):
             raise InputError(f"contact.polach_extension '{self.polach_extension}': one of {', '.join(POLACH_2005)} "
@@ -279,6 +279,7 @@ class Simulation:
         self.y_max = min(self.settings.y_max, abs(wrt.y[0]) - wrt.dy, wrt.y[-1] - wrt.dy)
         self.par = _pars(self.settings, speed, accel, self.s_start, alpha, self.y_max)
         self.polach_par = np.array(POLACH_2005[self.settings.polach_extension or "dry"], float)
+        self.law = law_data(self.settings.creep_model)
         self.creep_rate = creep_rate_coefficient(model, wrt, self.settings)
         self.state = np.zeros(2 * model.nb * K.NQ)
         self.t = 0.0
@@ -308,7 +309,7 @@ class Simulation:
     def args(self):
         m = self.model
         return (self.bodies, m.ws, m.eli, m.elf, m.rof, m.bump, self.track.table, self.track.ds, self.wrt.ctab,
-                self.wrt.y0, self.wrt.dy, self.par, self.polach_par, KALKER_TABLE, m.floor)
+                self.wrt.y0, self.wrt.dy, self.par, self.polach_par, self.law, m.floor)
 
     def derivative(self, x=None, t=None, record: bool = False):
         x = self.state if x is None else np.asarray(x, float)
