@@ -72,7 +72,20 @@ properties:
     additionalProperties: false
     properties:
       creep_model: {enum: [table, fastsim, fastsim_modified, polach, kalker], default: table}
-      polach_extension: {enum: [null, dry, wet], default: null}
+      polach_extension:
+        default: null
+        oneOf:
+          - {type: "null"}
+          - {enum: [dry, wet]}
+          - type: object
+            additionalProperties: false
+            required: [kA, kS, mu0, A, B]
+            properties:
+              kA: {type: number, exclusiveMinimum: 0}
+              kS: {type: number, exclusiveMinimum: 0}
+              mu0: {type: number, exclusiveMinimum: 0, maximum: 1.5}
+              A: {type: number, exclusiveMinimum: 0, maximum: 1}
+              B: {type: number, minimum: 0}
       traction_bound: {enum: [parabolic, elliptic], default: parabolic}
       fastsim_grid:
         type: array

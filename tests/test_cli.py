@@ -61,5 +61,30 @@ def test_simulate_and_evaluate(tmp_path, capsys):
     assert d["objectives"]["Q"] > 54e3 and d["objectives"]["vcr"] == 200.0 and d["details"]["vcr_bound"] == ">="
     assert d["objectives"]["RD"] > 0 and d["status"] == "ok" and d["units"]["RD"] == "nm"
     assert d["details"]["rd_status"] == "ok"
+    # stable at the (short config's) v0: no limit cycle to name
+    assert d["details"]["vcr_status"] == "stable_at_v0" and d["details"]["vcr_mode"] == ""
     assert main(["evaluate", "--wheel", "S1002", "--config", str(cfg), "--out", str(tmp_path / "o.txt")]) == 2
     assert "JSON" in capsys.readouterr().err
+
+
+def test_creep_exact_table_and_batch(tmp_path, capsys):
+    """``wpfts creep`` with the exact theory and the table, negative creepages as typed, and the batch mode."""
+    args = ["creep", "--a", "6e-3", "--b", "4e-3", "--normal", "8e4", "--xi", "1e-3", "--eta", "-1e-3", "--phi", "-0.5",
+            "--json"]
+    assert main(args + ["--model", "exact", "--nx", "40", "--ny", "40"]) == 0
+    ex = json.loads(capsys.readouterr().out)
+    assert main(args + ["--model", "table"]) == 0
+    tb = json.loads(capsys.readouterr().out)
+    assert ex["Fx"] < 0 < ex["Fy"] and abs(tb["Fy"] - ex["Fy"]) < 0.03 * 0.3 * 8e4
+    cases = tmp_path / "cases.csv"
+    cases.write_text("a_m,b_m,N_N,xi,eta,phi_per_m,mu\n6e-3,4e-3,8e4,1e-3,-1e-3,-0.5,0.3\n5e-3,5e-3,6e4,0,2e-3,1.5,0.2\n")
+    out = tmp_path / "forces.csv"
+    assert main(["creep", "--model", "table", "--cases", str(cases), "--out", str(out)]) == 0
+    import pandas as pd
+
+    f = pd.read_csv(out, comment="#")
+    assert list(f.columns[-3:]) == ["Fx_N", "Fy_N", "Mz_Nm"] and f.Fy_N[0] == pytest.approx(tb["Fy"])
+    assert abs(f.Fy_N[1]) <= 0.2 * 6e4 * 1.0001
+    (tmp_path / "bad.csv").write_text("a_m,b_m,N_N\n1,1,1\n")
+    assert main(["creep", "--model", "table", "--cases", str(tmp_path / "bad.csv"), "--out", str(out)]) == 2
+    assert "missing column(s) xi, eta, phi_per_m" in capsys.readouterr().err

@@ -220,8 +220,10 @@ def test_frictional_power_never_negative_and_outputs_written(model, wrt, tmp_pat
     assert Tg.max() > 0
     assert res.fs >= 500
     write_run(res, tmp_path / "run.h5")
-    back = read_run(tmp_path / "run.h5", required=("contact/N", "floor/ay", "wheelsets/y_rel"))
+    back = read_run(tmp_path / "run.h5", required=("contact/N", "floor/ay", "wheelsets/y_rel", "wheelsets/omega"))
     assert back["contact/N"].shape == (res.t.size, 4, 2, 2)
+    # the wheelsets' rotation speed: about V / r0, never far from it (free rolling)
+    assert np.allclose(back["wheelsets/omega"], res.V[:, None] / wrt.r_ref, rtol=0.01)
     assert back.attrs["status"] == "ok"
     with pytest.raises(InputError, match="missing channel"):
         read_run(tmp_path / "run.h5", required=("contact/nonexistent",))
@@ -306,3 +308,19 @@ def test_derailment_and_bad_track_are_reported(wrt):
         track_arrays(None, short, 200.0)
     with pytest.raises(InputError, match="dt_s"):
         Simulation(ws, wrt, track_arrays(None, None, 100.0), 10.0, settings=RunSettings(dt=0.01))
+
+
+def test_polach_2005_sets_from_config(model, wrt):
+    """The 2005 extension with its own μ0: the published sets by name, a user set as a mapping; bad sets and
+    the extension with another creep law are refused, naming the key."""
+    track = track_arrays(None, None, 200.0)
+    dry = Simulation(model, wrt, track, V200, settings=RunSettings(creep_model="polach", polach_extension="dry"))
+    assert dry.par[K.P_MU] == 0.55 and dry.par[K.P_EXT] == 1.0
+    user = {"kA": 0.8, "kS": 0.3, "mu0": 0.4, "A": 0.5, "B": 0.3}
+    sim = Simulation(model, wrt, track, V200, settings=RunSettings(creep_model="polach", polach_extension=user))
+    assert sim.par[K.P_MU] == 0.4 and list(sim.polach_par) == [0.8, 0.3, 0.4, 0.5, 0.3]
+    for bad, msg in (({**user, "A": 2.0}, "0 < A <= 1"), ({"kA": 1.0}, "exactly the keys"), ("moist", "one of dry, wet")):
+        with pytest.raises(InputError, match=msg):
+            RunSettings(creep_model="polach", polach_extension=bad).check()
+    with pytest.raises(InputError, match="only with contact.creep_model polach"):
+        RunSettings(creep_model="table", polach_extension="dry").check()

@@ -92,6 +92,24 @@ def track_arrays(layout: TrackLayout | None = None, irregularities: Irregulariti
     return TrackInput(tab, ds, L, desc)
 
 
+def polach_set(ext) -> tuple:
+    """(k_A, k_S, μ0, A, B) of Polach's 2005 extension: a published set by name ('dry', 'wet') or a user set
+    {kA, kS, mu0, A, B} (B in s/m)."""
+    if isinstance(ext, str):
+        if ext not in POLACH_2005:
+            raise InputError(f"contact.polach_extension '{ext}': one of {', '.join(POLACH_2005)}, a mapping "
+                             "{kA, kS, mu0, A, B}, or null")
+        return tuple(POLACH_2005[ext])
+    keys = ("kA", "kS", "mu0", "A", "B")
+    if not isinstance(ext, dict) or set(ext) != set(keys):
+        raise InputError(f"contact.polach_extension {ext!r}: a user set needs exactly the keys {', '.join(keys)}")
+    vals = tuple(float(ext[k]) for k in keys)
+    if not (all(np.isfinite(vals)) and vals[0] > 0 and vals[1] > 0 and 0 < vals[2] < 1.5 and 0 < vals[3] <= 1
+            and vals[4] >= 0):
+        raise InputError(f"contact.polach_extension {ext!r}: needs kA, kS > 0, 0 < mu0 < 1.5, 0 < A <= 1, B >= 0")
+    return vals
+
+
 @dataclass
 class RunSettings:
     """Numerical and contact settings of a run (SI)."""
@@ -102,7 +120,7 @@ class RunSettings:
     nu: float = 0.28
     traction_bound: str = "parabolic"
     fastsim_grid: tuple[int, int] = (20, 20)
-    polach_extension: str | None = None  # Polach 2005 set ('dry', 'wet') of the friction's slip dependence
+    polach_extension: str | dict | None = None  # Polach 2005 set: 'dry', 'wet' or {kA, kS, mu0, A, B}
     contact_damping: float = 50e3  # N s/m per wheel at the static load (Hunt–Crossley form)
     dt: float = 5e-4
     output_hz: float = 500.0
@@ -114,10 +132,10 @@ class RunSettings:
         if self.creep_model not in MODEL_ID:
             raise InputError(f"creep model '{self.creep_model}': one of {', '.join(MODEL_ID)}")
         check_table_nu(self.creep_model, self.nu)
-        if self.polach_extension is not None and (self.creep_model != "polach"
-                                                  or self.polach_extension not in POLACH_2005):
-            raise InputError(f"contact.polach_extension '{self.polach_extension}': one of {', '.join(POLACH_2005)} "
-                             f"(or null), and only with creep_model polach")
+        if self.polach_extension is not None:
+            if self.creep_model != "polach":
+                raise InputError("contact.polach_extension: only with contact.creep_model polach")
+            polach_set(self.polach_extension)
         if not (1e-6 <= self.dt <= 2e-3):
             raise InputError(f"vehicle.dt_s = {self.dt!r}: the explicit step must lie in 1e-6 … 2e-3 s")
         if not (self.output_hz * self.dt <= 1.0 and self.output_hz >= 100):
@@ -224,6 +242,8 @@ def _pars(settings: RunSettings, V0, acc, s0, alpha, y_max):
     par[K.P_NX], par[K.P_NY] = settings.fastsim_grid
     par[K.P_BOUND] = BOUNDS[settings.traction_bound]
     par[K.P_EXT] = 1.0 if settings.polach_extension else 0.0  # the set itself: Simulation.polach_par
+    if settings.polach_extension:  # the 2005 law's friction at zero slip velocity is the set's own μ0
+        par[K.P_MU] = polach_set(settings.polach_extension)[2]
     par[K.P_HC_ALPHA] = alpha
     par[K.P_VMIN] = settings.v_min
     par[K.P_YMAX] = y_max
@@ -278,7 +298,7 @@ class Simulation:
         # derailment bound: the configured one, inside the table's lateral range
         self.y_max = min(self.settings.y_max, abs(wrt.y[0]) - wrt.dy, wrt.y[-1] - wrt.dy)
         self.par = _pars(self.settings, speed, accel, self.s_start, alpha, self.y_max)
-        self.polach_par = np.array(POLACH_2005[self.settings.polach_extension or "dry"], float)
+        self.polach_par = np.array(polach_set(self.settings.polach_extension or "dry"), float)
         self.law = law_data(self.settings.creep_model)
         self.creep_rate = creep_rate_coefficient(model, wrt, self.settings)
         self.state = np.zeros(2 * model.nb * K.NQ)
