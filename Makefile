@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 CORES ?= 2
 
-.PHONY: run test test-cluster bench lint report clean-venv
+.PHONY: run test test-cluster bench lint report clean-venv clean-numba-cache
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -42,3 +42,10 @@ report: $(STAMP)
 
 clean-venv:
 	rm -rf $(VENV)
+
+## clean-numba-cache: numba's on-disk cache checks only each function's own file, so after editing a compiled
+## function that another module's compiled code calls (e.g. contact/table.py under contact/creep.py), stale
+## machine code can survive; this removes every cached kernel (they recompile on the next run)
+clean-numba-cache:
+	find src -name '*.nbi' -delete -o -name '*.nbc' -delete
+

@@ -16,9 +16,10 @@ G, NU, MU, N = 82e9, 0.28, 0.3, 8e4
 @pytest.mark.parametrize("ab", [0.5, 1.0, 2.0])
 def test_linear_limit_gives_kalkers_coefficients(ab):
     """At small creepage (full adhesion) on a 100 × 100 grid: C11, C22, C23 within 1 % of Kalker's table
-    (measured +0.2 … +0.5 %, +0.4 … +0.7 %, −0.2 … −0.8 %); C33 converges as O(Δx) (first-order steady-rolling
-    scheme): within 6 % at 100 × 100 (measured +1.1 … +5.5 %) and, extrapolated from 50 × 50 and 100 × 100
-    (Richardson, first order), within 2 % (measured −0.7 … −1.7 %)."""
+    (measured +0.2 … +0.5 %, +0.4 … +0.7 %, −0.2 … −0.8 %); C33 converges as O(Δx) in the rolling direction
+    (first-order steady-rolling scheme): within 6 % at 100 × 100 (measured +1.1 … +5.5 %) and, extrapolated
+    from 100 and 200 elements along x (Richardson, first order, 100 across), within 1 % (measured −0.9 …
+    +0.1 %)."""
     a, b = 5e-3 * np.sqrt(ab), 5e-3 / np.sqrt(ab)
     k = kalker_coefficients(a, b, NU)
     e = 1e-6
@@ -29,8 +30,8 @@ def test_linear_limit_gives_kalkers_coefficients(ab):
     c23, c33 = -rs.Fy / (G * (a * b) ** 1.5 * e), -rs.Mz / (G * (a * b) ** 2 * e)
     assert c11 == pytest.approx(k[0], rel=0.01) and c22 == pytest.approx(k[1], rel=0.01)
     assert c23 == pytest.approx(k[2], rel=0.01) and c33 == pytest.approx(k[3], rel=0.06)
-    coarse = -exact_rolling(a, b, N, 0, 0, e, MU, G, NU, (50, 50)).Mz / (G * (a * b) ** 2 * e)
-    assert 2 * c33 - coarse == pytest.approx(k[3], rel=0.02)
+    fine = -exact_rolling(a, b, N, 0, 0, e, MU, G, NU, (200, 100)).Mz / (G * (a * b) ** 2 * e)
+    assert 2 * fine - c33 == pytest.approx(k[3], rel=0.01)
     # the reciprocity of the linear theory: Mz from η equals Fy from φ (both √(ab) C23)
     assert ry.Mz / (G * (a * b) ** 1.5 * e) == pytest.approx(c23, rel=0.01)
     assert rx.adhesion.sum() == rx.inside.sum()  # small creepage: no slip anywhere

@@ -16,8 +16,9 @@ lies inside the ellipse form the contact area, each with a piecewise-constant tr
   w = (ξ − φ y, η + φ x) at the element centre; u at the point one element upstream is evaluated from the
   same (steady) tractions. So s = w − B p with B = (A' − A) / Δx. The scheme is first order in Δx: at
   100 × 100 elements C11, C22, C23 lie within 1 % of Kalker's table and C33 within 1–6 % (it converges as
-  O(Δx); evaluating w at the step's midpoint instead moves that error from C33 to C23, the coefficient that
-  matters for the lateral force, so the centre is kept).
+  O(Δx): extrapolated from 100 and 200 elements along x it is within 1 %; evaluating w at the step's
+  midpoint instead moves that error from C33 to C23, the coefficient that matters for the lateral force, so
+  the centre is kept).
 * Coulomb friction with traction bound g = μ p_n: |p| ≤ g; adhesion where |p| < g (s = 0), slip where
   |p| = g with p = −g s/|s|. Plain Gauss–Seidel over the elements diverges on this non-symmetric operator
   (an element's strong coupling to its upstream neighbour accumulates the lagged downstream errors along each
