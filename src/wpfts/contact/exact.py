@@ -291,16 +291,6 @@ def _check(name, v, positive=True):
     return v
 
 
-
-
-def _check(name, v, positive=True):
-    v = float(v)
-    if not np.isfinite(v) or (positive and not v > 0):
-        raise InputError(f"exact rolling contact: {name} must be {'positive and ' if positive else ''}finite, "
-                         f"got {v!r}")
-    return v
-
-
 def exact_rolling(a, b, N, xi, eta, phi, mu=0.3, G=82e9, nu=0.28, grid=(50, 50), tol=1e-10,
                   max_newton=60) -> ExactResult:
     """Kalker's exact steady rolling solution of one Hertzian contact (see the module). ``grid`` = (nx, ny)
