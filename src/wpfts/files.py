@@ -2,7 +2,7 @@
 
 Every output file is written under a temporary name in the same directory and renamed into place only when
 complete (``os.replace`` is atomic on POSIX file systems), so a run killed at any moment leaves no
-half-written file that looks finished.
+half-written file that looks finished; the finished file has the usual mode (0666 less the umask).
 """
 
 from __future__ import annotations
@@ -36,6 +36,11 @@ def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
     tmp_path = Path(tmp)
     try:
         yield tmp_path
+        # mkstemp creates the file private (0600); the finished file gets the mode any new file would get,
+        # 0666 less the umask, so that colleagues (the group) can read results
+        mask = os.umask(0)
+        os.umask(mask)
+        os.chmod(tmp_path, 0o666 & ~mask)
         os.replace(tmp_path, target)
     except BaseException:
         with contextlib.suppress(FileNotFoundError):
