@@ -227,6 +227,10 @@ def test_frictional_power_never_negative_and_outputs_written(model, wrt, tmp_pat
     assert back.attrs["status"] == "ok"
     with pytest.raises(InputError, match="missing channel"):
         read_run(tmp_path / "run.h5", required=("contact/nonexistent",))
+    import h5py
+
+    with h5py.File(tmp_path / "run.h5") as f:  # portable compression (not LZF, which only h5py reads)
+        assert all(f[g][n].compression == "gzip" and f[g][n].shuffle for g in f for n in f[g])
     part = read_run(tmp_path / "run.h5", only=("contact/N", "time/t"))
     assert set(k for k in part.data if "@" not in k) == {"contact/N", "time/t"}
     assert np.array_equal(part["contact/N"], back["contact/N"]) and part.attrs["status"] == "ok"

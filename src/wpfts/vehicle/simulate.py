@@ -436,7 +436,7 @@ def write_run(res: RunResult, path: str | os.PathLike, attrs: dict | None = None
     """Write a run to HDF5: time, bodies, wheelsets, contact (n, wheelset, side, patch) and floor groups."""
     with atomic_path(path) as tmp:
         with h5py.File(tmp, "w", locking=H5_LOCKING) as f:
-            kw = dict(compression="lzf", shuffle=True)
+            kw = dict(compression="gzip", compression_opts=1, shuffle=True)  # gzip: readable by MATLAB, HDFView, h5dump
 
             def ds(g, name, data, units, dtype="f8"):
                 d = g.create_dataset(name, data=np.asarray(data, dtype=dtype), **kw)
