@@ -24,6 +24,7 @@ on loading against :data:`VERSION` and :data:`SPEC`).
 
 from __future__ import annotations
 
+import contextlib
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -32,6 +33,7 @@ import numpy as np
 from numba import njit
 
 from wpfts.errors import InputError
+from wpfts.files import atomic_path
 
 #: version of the table's definition (grid, map, solver); a file of another version is refused
 VERSION = "wpfts-creep-table-2"
@@ -59,7 +61,7 @@ def _node_creepages(th, psi, u, spec=SPEC):
 
 
 def _solve_slice(args):
-    """All (θ, u, v) nodes of one axis ratio (one worker's job)."""
+    """All (θ, ψ, u) nodes of one axis ratio (one worker's job)."""
     from wpfts.contact.exact import solve_normalised
 
     k, lab, spec = args
@@ -90,24 +92,18 @@ def build_table(spec=SPEC, workers: int = 1, log=print) -> dict:
     vals = np.zeros((lab.size, th.size, psi.size, u.size, 3))
     t0 = time.perf_counter()
     jobs = [(k, lab[k], spec) for k in range(lab.size)]
-    if workers > 1:
-        with ProcessPoolExecutor(workers) as ex:
-            for k, out in ex.map(_solve_slice, jobs):
-                vals[k] = out
-                log(f"a/b = {np.exp(lab[k]):.3g} done ({time.perf_counter() - t0:.0f} s)")
-    else:
-        for job in jobs:
-            k, out = _solve_slice(job)
+    with ProcessPoolExecutor(workers) if workers > 1 else contextlib.nullcontext() as ex:
+        for k, out in (ex.map if ex else map)(_solve_slice, jobs):
             vals[k] = out
             log(f"a/b = {np.exp(lab[k]):.3g} done ({time.perf_counter() - t0:.0f} s)")
     return {"version": VERSION, "values": vals, "spec": spec}
 
 
 def write_table(table: dict, path: Path = FILE) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
     spec = table["spec"]
-    np.savez_compressed(path, version=np.array(table["version"]), values=table["values"],
-                        spec_keys=np.array(list(spec)), spec_values=np.array([str(spec[k]) for k in spec]))
+    with atomic_path(path) as tmp:
+        np.savez_compressed(tmp, version=np.array(table["version"]), values=table["values"],
+                            spec_keys=np.array(list(spec)), spec_values=np.array([str(spec[k]) for k in spec]))
 
 
 def _spec_of(f) -> dict:
@@ -144,6 +140,16 @@ def _cell(x, x0, dx, n):
     if i > n - 2:
         return n - 2, 1.0
     return i, t - i
+
+
+@njit(cache=True, inline="always")
+def _lagrange4(s, q):
+    """Weight of node q (0 … 3) of the 4-point Lagrange polynomial at position s (nodes at 0, 1, 2, 3)."""
+    w = 1.0
+    for r in range(4):
+        if r != q:
+            w *= (s - r) / (q - r)
+    return w
 
 
 @njit(cache=True)
@@ -183,13 +189,6 @@ def table_kernel(a, b, N, mu, G, xi, eta, phi, values, par):
     elif j0 > n0 - 4:
         j0 = n0 - 4
     s0 = la - j0  # position among the four nodes j0 … j0 + 3 (0 … 3)
-    lw = np.empty(4)
-    for q in range(4):
-        w = 1.0
-        for r in range(4):
-            if r != q:
-                w *= (s0 - r) / (q - r)
-        lw[q] = w
     i1, t1 = _cell(th, 0.0, par[2], n1)
     i2, t2 = _cell(psi, -0.5 * np.pi, par[3], n2)
     i3, t3 = _cell(u, 0.0, par[4], n3)
@@ -197,7 +196,7 @@ def table_kernel(a, b, N, mu, G, xi, eta, phi, values, par):
     fy = 0.0
     mz = 0.0
     for d0 in range(4):
-        w0 = lw[d0]
+        w0 = _lagrange4(s0, d0)
         for d1 in range(2):
             w1 = w0 * (t1 if d1 == 1 else 1.0 - t1)
             for d2 in range(2):
