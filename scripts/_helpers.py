@@ -13,6 +13,7 @@ def run(snakemake, main):
         level=logging.INFO,
         format="%(asctime)s %(levelname)s %(message)s",
     )
+    logging.captureWarnings(True)  # e.g. the points a measured profile's reader dropped, into the log
     log = logging.getLogger(snakemake.rule)
     try:
         main(snakemake, log)

@@ -223,6 +223,19 @@ def test_baseline_content_change_reruns_profiles(tmp_path):
     assert jobs.get("contact_table") == 11 and "design" not in jobs
 
 
+def test_measured_whl_baseline_to_the_objective_table(tmp_path):
+    """A MiniProf wheel as the baseline (two samples): RSFT, geometry, every simulation, the objective table."""
+    d = tmp_path / "design.csv"
+    d.write_text("sid,alpha1,alpha2\n0,1.0,1.0\n1,0.97,1.01\n")
+    whl = REPO / "tests" / "data" / "Car7216_0001r.whl"
+    cfg = write_config(tmp_path, **{"baseline.profile": str(whl), "design.file": str(d)})
+    smk(tmp_path, "--cores", "2", "results/test/objectives/table.csv", "--configfile", str(cfg))
+    table = pd.read_csv(tmp_path / "results/test/objectives/table.csv", comment="#")
+    assert list(table["sid"]) == [-1, 0, 1] and set(table["status"]) == {"ok"}
+    assert table.loc[0, "Sd_mm"] == pytest.approx(33.06, abs=0.01)  # the measured wheel's own flange
+    assert "doubled back" in (tmp_path / "logs/test/baseline_profile.log").read_text()
+
+
 def test_one_design_row_reruns_one_sample(tmp_path):
     d = tmp_path / "design.csv"
     d.write_text("sid,alpha1,alpha2\n0,1.0,1.0\n1,0.96,0.99\n2,1.04,1.01\n")

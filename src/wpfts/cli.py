@@ -14,6 +14,38 @@ import sys
 from wpfts import __version__
 from wpfts.errors import InputError
 
+class Progress:
+    """A line per stage of long work on stderr, with the elapsed time (stdout keeps the command's result)."""
+
+    def __init__(self, command: str):
+        import time
+
+        self._clock = time.perf_counter
+        self.t0 = self._clock()
+        self.command = command
+        if not _numba_cache_present():
+            self("first run from this installation: numba compiles the kernels now (about a minute; cached "
+                 "for later runs)")
+
+    def __call__(self, message: str) -> None:
+        print(f"[{self._clock() - self.t0:7.1f} s] {message}", file=sys.stderr, flush=True)
+
+
+def _numba_cache_present() -> bool:
+    """Whether numba's on-disk cache of this package's kernels exists (index files beside the modules)."""
+    from pathlib import Path
+
+    import wpfts
+
+    return any(Path(wpfts.__file__).parent.rglob("*.nbi"))
+
+
+def _rtf(res) -> str:
+    c = res.meta.get("compile_s", 0.0)
+    note = f"; kernel compiled or loaded in {c:.1f} s, not counted" if c > 0.05 else ""
+    return f"real-time factor {res.real_time_factor:.2f} (wall {res.wall_time:.1f} s{note})"
+
+
 #: the widest α ranges the method allows (paper Sect. 3.1: α2 up to 1.08 for freight vehicles)
 ALPHA_LIMITS = {"alpha1": (0.95, 1.05), "alpha2": (0.98, 1.08)}
 
@@ -282,8 +314,12 @@ def _cmd_simulate(args) -> int:
     out = Path(args.out)
     if out.suffix.lower() not in (".h5", ".hdf5"):
         raise InputError(f"--out '{out}': the run is written as HDF5 (.h5)")
+    progress = Progress("simulate")
+    progress(f"preparing {args.wheel} on {args.rail}: contact tables and the vehicle model")
     cfg, wheel, sim = _configured_run(args)
+    progress(f"track run over {sim.available:.0f} m")
     res = sim.run()
+    progress(f"track run {res.status}: {res.t[-1]:.1f} s simulated; {_rtf(res)}; writing {out}")
     write_run(res, out, attrs={"profile": wheel.name, "rail": args.rail})
     print(f"{wheel.name} on {args.rail}: {res.status} ({res.reason}); {res.t[-1]:.1f} s simulated over "
           f"{res.s[-1] - res.s[0]:.0f} m; wall time {res.wall_time:.1f} s; real-time factor {res.real_time_factor:.1f}")
@@ -307,8 +343,12 @@ def _cmd_evaluate(args) -> int:
     if out.suffix.lower() != ".json":
         raise InputError(f"--out '{out}': the objectives are written as JSON (.json)")
     t0 = time.perf_counter()
+    progress = Progress("evaluate")
+    progress(f"preparing {args.wheel} on {args.rail}: contact tables and the vehicle model")
     cfg, wheel, sim = _configured_run(args)
+    progress(f"track run over {sim.available:.0f} m")
     res = sim.run()
+    progress(f"track run {res.status}: {res.t[-1]:.1f} s simulated; {_rtf(res)}")
     obj = {c: None for c in OBJECTIVE_ORDER}
     status = res.status
     extra = {}
@@ -326,15 +366,19 @@ def _cmd_evaluate(args) -> int:
         centres, dens, _ = displacement_distribution(run)
         obj["CCI"] = mbs_cci(table.y * 1e3, yc, centres, dens, c.get("window_mm", 0.1))["CCI"]
         extra["CCI_gauss"] = gaussian_cci(table.y * 1e3, yc, c.get("sigma_mm", 2.5), c.get("window_mm", 0.1))
+        progress(f"track objectives and CCI done (CCI {obj['CCI']:.3f})")
     cs = CriticalSpeedSettings.from_config(cfg.get("critical_speed", {}))
+    progress(f"critical speed: decelerating run from {cs.v0_kmh:g} km/h")
     vrow, _, _ = stability_row(sim.model, sim.wrt, cs, sim.settings, check=args.check_vcr)
     obj["vcr"] = None if vrow["vcr"] != vrow["vcr"] else vrow["vcr"]
     extra.update({k: v for k, v in vrow.items() if k not in ("vcr", "wall_time")})
+    progress(f"critical speed {vrow['vcr']:.1f} km/h ({vrow.get('vcr_status', '')}); rigid–flexible run for RD")
     from wpfts.flexible.run import prepare_rd_run, rd_row
 
     rd, _, _ = rd_row(prepare_rd_run(wheel, cfg["track_params"], cfg.get("contact", {}), cfg.get("vehicle", {}),
                                      cfg.get("geometry"), cfg.get("rd", {})))
     obj["RD"] = None if rd["RD"] != rd["RD"] else rd["RD"]
+    progress(f"RD {rd['rd_status']}; writing {out}")
     extra.update(rd_status=rd["rd_status"], rd_reason=rd["rd_reason"], RD_wheel=rd.get("RD_wheel"))
     missing = [k for k, val in obj.items() if val is None]
     if status == "ok" and missing:
@@ -519,6 +563,12 @@ def main(argv=None) -> int:
     if not getattr(args, "func", None):
         ap.print_help()
         return 0
+    import warnings
+
+    def show(message, category, filename, lineno, file=None, line=None):
+        print(f"wpfts {args.command}: warning: {message}", file=sys.stderr)
+
+    warnings.showwarning = show
     try:
         return args.func(args)
     except InputError as e:

@@ -134,6 +134,26 @@ def _side_outputs(st: _Stations, sigma, b, r0, yw, phi, psi, rail: PlacedRail, f
     return dict(s=s, Y=Yc, r=r, tan_gamma=tg, x=lead, k_wheel_lat=-d2z / (1 + dz * dz) ** 1.5, Zc=Zc, dz=dz)
 
 
+#: a centred wheelset whose contact lies steeper than this (rad) is in flange contact: it does not fit the track
+FLANGE_AT_CENTRE = np.radians(45.0)
+
+
+def _check_fits(y, data, wheelset) -> None:
+    """Refuse a wheelset whose flanges touch both rails when it is centred (too thick flanges for the gauge)."""
+    i = np.flatnonzero(np.abs(y) < 1e-12)
+    if i.size == 0:
+        return
+    k = int(i[0])
+    angles = {s: float(np.degrees(np.arctan(abs(data[f"tan_gamma_{s}"][k])))) for s in ("right", "left")}
+    if max(angles.values()) > np.degrees(FLANGE_AT_CENTRE):
+        raise InputError(
+            f"contact table: the centred wheelset ({wheelset.right.name} / {wheelset.left.name}, back-to-back "
+            f"{wheelset.flange_back * 1e3:g} mm) touches the rails on its flanges (contact angles right "
+            f"{angles['right']:.0f}°, left {angles['left']:.0f}°): its flanges do not fit the track gauge. Check "
+            "the wheel's flange thickness Sd (wpfts dimensions), the back-to-back distance and the gauge."
+        )
+
+
 def contact_table(wheelset: Wheelset, rail_right: PlacedRail, rail_left: PlacedRail, y=None, roll: bool = True,
                   yaw: float = 0.0) -> ContactTable:
     """Rigid contact quantities for the lateral displacements ``y`` (m; default −15 … 15 mm step 0.05 mm).
@@ -189,6 +209,7 @@ def contact_table(wheelset: Wheelset, rail_right: PlacedRail, rail_left: PlacedR
         data[f"y_rail2_{side}"] = np.where(has2, yh2, np.nan)
         data[f"k_wheel_lat2_{side}"] = np.where(has2, o2["k_wheel_lat"], np.nan)
         data[f"k_rail_lat2_{side}"] = np.where(has2, rail.head_curvature(np.where(has2, yh2, 0.0)), np.nan)
+    _check_fits(y, data, wheelset)
     data["dr"] = data["r_right"] - data["r_left"]
     data["roll"] = phi
     data["z"] = 0.5 * (gR + gL)  # Z of the axle centre (down; about −r0): the wheelset lowered onto the rails

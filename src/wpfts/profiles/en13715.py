@@ -10,6 +10,9 @@ Coordinates: EN 13715, in mm inside this module's formulas; :func:`s1002` return
 
 from __future__ import annotations
 
+import re
+from dataclasses import dataclass
+
 import numpy as np
 
 from wpfts.errors import InputError
@@ -108,4 +111,142 @@ def s1002(step: float = 1e-4) -> Profile:
         s1002_z_mm(y),
         name="S1002",
         source="S1002/h28/e32.5/6.7% piecewise analytic definition (UIC 510-2 / EN 13715), wpfts.profiles.en13715",
+    )
+
+
+# ----------------------------------------------------------------------------------- the S1002 family
+# EN 13715:2020 Annex A defines the parametric S1002 (flange height h 28…32 mm, flange thickness e 28.5…32.5
+# mm, outer slope 6.7…15 %) by characteristic points (transcribed in rohrbecka/EN13715, profiles.md §1.4):
+# every point of the flange face moves by −(32.5 − e); the back and the tip arcs rise with h; the flank arc
+# (radius Rfa = 20 + 0.75 (h − 28), centre Fm) joins the tip arc (R12, centre REm) at G1 and the 70° flank
+# at F1. The standard tabulates F1, G1 and Fm at h = 28, 30 and 32. Here they are constructed as the arc
+# tangent to both (the tests check the construction against the table within 0.011 mm, the table's
+# rounding), so that every h in the range gives a profile with tangent joints.
+FLANK_ANGLE = np.radians(70.0)
+#: valid ranges of the family's parameters (EN 13715:2020)
+FAMILY_RANGES = {"h": (28.0, 32.0), "e": (28.5, 32.5), "slope": (6.7, 15.0)}
+FAMILY_NAME = re.compile(r"^S1002[-/]h(\d+(?:\.\d+)?)[-/]e(\d+(?:\.\d+)?)[-/](\d+(?:\.\d+)?)%?$")
+
+
+@dataclass(frozen=True)
+class S1002Points:
+    """Characteristic points (y, z) in mm of one member of the S1002 family, and its arc radii."""
+
+    h: float
+    e: float
+    slope: float
+
+    @property
+    def de(self) -> float:
+        return 32.5 - self.e
+
+    @property
+    def flank_radius(self) -> float:
+        """Rfa, the radius of the arc G1–F1 (mm)."""
+        return 20.0 + 0.75 * (self.h - 28.0)
+
+    def _flank_arc(self, e1: np.ndarray, rem: np.ndarray):
+        """Centre Fm and tangent points G1 (with the R12 tip arc) and F1 (with the 70° flank through E1)."""
+        r = self.flank_radius
+        t = np.tan(FLANK_ANGLE)
+        u = np.array([1.0, -t]) / np.hypot(1.0, t)  # along the flank, towards the tread
+        n = np.array([t, 1.0]) / np.hypot(1.0, t)  # its normal, out of the wheel
+        base = e1 - r * n  # centres at distance r inside the flank line: base + s u
+        d = base - rem
+        b, c = 2.0 * d @ u, d @ d - (r - 12.0) ** 2  # |base + s u − REm| = r − 12 (internal tangency)
+        s = (-b + np.sqrt(b * b - 4.0 * c)) / 2.0  # the root on the flange's side of the tip
+        fm = base + s * u
+        g1 = fm + r * (rem - fm) / np.linalg.norm(rem - fm)
+        return fm, g1, fm + r * n
+
+    @property
+    def points(self) -> dict[str, tuple[float, float]]:
+        de, dh = self.de, self.h - 28.0
+        e1, rem = np.array([-38.427 - de, 12.0]), np.array([-55.0 - de, 16.0 + dh])
+        fm, g1, f1 = self._flank_arc(e1, rem)
+        return {
+            "H2": (-70.0, 9.519 + dh), "Hm": (-49.5, 9.519 + dh), "H1": (-62.765, 25.149 + dh),
+            "RIm": (-55.0, 16.0 + dh), "REm": tuple(rem), "S": (-55.0 - de / 2, self.h - tip_reduction(self.e)),
+            "G1": tuple(g1), "Fm": tuple(fm), "F1": tuple(f1),
+            "E1": tuple(e1), "Dm": (-26.211 - de, 16.446), "D1": (-35.0 - de, 6.867),
+        }
+
+
+def tip_reduction(e: float) -> float:
+    """δ(e): how far the flange tip S lies below h (mm), piecewise linear in e as EN 13715 tabulates it."""
+    for e_hi, base, rate in ((31.5, 0.0, 0.01), (30.5, 0.01, 0.032), (29.5, 0.042, 0.052)):
+        if e > e_hi:
+            return base + (e_hi + 1.0 - e) * rate
+    return 0.094 + (29.5 - e) * 0.074
+
+
+def parse_family_name(spec: str) -> tuple[float, float, float] | None:
+    """(h, e, slope %) of a name such as ``S1002-h30-e30.5-6.7`` (or ``S1002/h30/e30.5/6.7%``); None if it is
+    not such a name. Raises :class:`InputError` naming ``spec`` for a parameter outside EN 13715's range."""
+    m = FAMILY_NAME.match(spec.strip())
+    if not m:
+        return None
+    vals = dict(zip(("h", "e", "slope"), (float(g) for g in m.groups())))
+    for key, (lo, hi) in FAMILY_RANGES.items():
+        if not (lo <= vals[key] <= hi):
+            raise InputError(
+                f"wheel profile '{spec}': {key} = {vals[key]:g} is outside EN 13715's range {lo:g} … {hi:g} "
+                "(flange height h 28–32 mm, flange thickness e 28.5–32.5 mm, outer slope 6.7–15 %)"
+            )
+    return vals["h"], vals["e"], vals["slope"]
+
+
+def _upper(centre, r, y):
+    return centre[1] + np.sqrt(np.maximum(r * r - (y - centre[0]) ** 2, 0.0))
+
+
+def s1002_family_z_mm(y_mm, h: float, e: float, slope: float) -> np.ndarray:
+    """Height z (mm) of S1002/h/e/slope at lateral positions y (mm), −70 ≤ y ≤ 60 (EN 13715 Annex A).
+
+    Flange: R20.5 (Hm) from H2 to H1, R12 (RIm) to the tip S, R12 (REm) to G1, Rfa (Fm) to F1, the 70°
+    flank to E1, R13 (Dm) to D1. Tread: the S1002 tread moved by −(32.5 − e) from D1 to y = −0.5 − (32.5 − e),
+    a straight line from there to the taping line (y = 0, z = 0), the S1002 tread to B1 and then the outer
+    slope. For h = 28, e = 32.5 this is S1002 built from the standard's rounded points (the tests compare it
+    with the polynomial definition).
+    """
+    p = S1002Points(h, e, slope)
+    pt, de = p.points, p.de
+    y = np.atleast_1d(np.asarray(y_mm, dtype=float))
+    if np.any(y < Y_H2 - 1e-9) or np.any(y > Y_END + 1e-9):
+        raise InputError(f"S1002 family profile is defined for -70 <= y <= 60 mm; got y in [{y.min()}, {y.max()}] mm")
+    (f1y, f1z), (e1y, e1z) = pt["F1"], pt["E1"]
+    y_bridge = -0.5 - de
+    z_bridge = float(s1002_z_mm(-0.5))
+    out_slope = 1.0 / 15.0 if slope == 6.7 else slope / 100.0  # 6.7 % is the name of the 1:15 slope
+    z_b1 = float(s1002_z_mm(Y_B1))
+    pieces = [
+        (pt["H1"][0], lambda v: _upper(pt["Hm"], 20.5, v)),
+        (pt["S"][0], lambda v: _upper(pt["RIm"], 12.0, v)),
+        (pt["G1"][0], lambda v: _upper(pt["REm"], 12.0, v)),
+        (f1y, lambda v: _upper(pt["Fm"], p.flank_radius, v)),
+        (e1y, lambda v: f1z + (e1z - f1z) * (v - f1y) / (e1y - f1y)),
+        (pt["D1"][0], lambda v: pt["Dm"][1] - np.sqrt(np.maximum(169.0 - (v - pt["Dm"][0]) ** 2, 0.0))),
+        (y_bridge if de > 0 else 0.0, lambda v: s1002_z_mm(np.clip(v + de, Y_D1, Y_B1))),
+        (0.0, lambda v: z_bridge * v / y_bridge if de > 0 else np.zeros_like(v)),
+        (Y_B1, lambda v: s1002_z_mm(np.clip(v, 0.0, Y_B1))),
+        (np.inf, lambda v: z_b1 - out_slope * (v - Y_B1)),
+    ]
+    z = np.empty_like(y)
+    lo = -np.inf
+    for hi, fun in pieces:
+        m = (y >= lo) & (y < hi)
+        if m.any():
+            z[m] = fun(y[m])
+        lo = hi
+    return z
+
+
+def s1002_family(h: float, e: float, slope: float, step: float = 1e-4) -> Profile:
+    """S1002/h/e/slope (EN 13715 Annex A) as a :class:`Profile` on the grid of :func:`s1002`."""
+    base = s1002(step)
+    name = f"S1002-h{h:g}-e{e:g}-{slope:g}"
+    return Profile(
+        base.y, s1002_family_z_mm(base.y_mm, h, e, slope) * 1e-3, name=name,
+        source=f"S1002/h{h:g}/e{e:g}/{slope:g}% from the EN 13715:2020 Annex A characteristic points "
+        "(profiles.md §1.4), wpfts.profiles.en13715",
     )

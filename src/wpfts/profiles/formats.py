@@ -15,6 +15,10 @@ SIMPACK .prw / .prr
     flange, z > 0 = larger radius), which the Manchester benchmark file ``MBench_S1002_v3.prw``
     confirms (it reproduces the analytic S1002 to 1.6e-6 mm); for rails the file's own frame, z down.
     Writing produces an unprocessed file (no shift, rotation, mirroring or inversion; mm).
+
+MiniProf .whl (wheels) and .ban (rails)
+    See :mod:`wpfts.profiles.miniprof`: three wheel-file layouts, converted to the EN 13715 wheel frame
+    with the file's taping line; rail files keep their frame; .ban is also written.
 """
 
 from __future__ import annotations
@@ -29,6 +33,7 @@ import numpy as np
 
 from wpfts.errors import InputError
 from wpfts.files import atomic_path
+from wpfts.profiles.miniprof import read_ban, read_whl, write_ban
 from wpfts.profiles.profile import Profile
 
 WHEEL_CONVENTION = "y = 0 at the taping line (70 mm from the back face), y < 0 towards the flange, z > 0 = larger radius (EN 13715)"
@@ -208,12 +213,12 @@ def write_simpack(profile: Profile, path: str | os.PathLike) -> None:
 
 
 # --------------------------------------------------------------------------------------- dispatch
-READERS = {".csv": read_csv, ".prw": read_simpack, ".prr": read_simpack}
-WRITERS = {".csv": write_csv, ".prw": write_simpack, ".prr": write_simpack}
+READERS = {".csv": read_csv, ".prw": read_simpack, ".prr": read_simpack, ".whl": read_whl, ".ban": read_ban}
+WRITERS = {".csv": write_csv, ".prw": write_simpack, ".prr": write_simpack, ".ban": write_ban}
 
 
 def read_profile(path: str | os.PathLike) -> Profile:
-    """Read a profile file by its suffix (.csv, .prw, .prr)."""
+    """Read a profile file by its suffix (.csv, .prw, .prr; MiniProf .whl wheels and .ban rails)."""
     path = Path(path)
     reader = READERS.get(path.suffix.lower())
     if reader is None:
@@ -224,7 +229,7 @@ def read_profile(path: str | os.PathLike) -> Profile:
 
 
 def write_profile(profile: Profile, path: str | os.PathLike) -> None:
-    """Write a profile file by its suffix (.csv, .prw, .prr)."""
+    """Write a profile file by its suffix (.csv, .prw, .prr, .ban)."""
     path = Path(path)
     writer = WRITERS.get(path.suffix.lower())
     if writer is None:

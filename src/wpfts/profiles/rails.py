@@ -129,8 +129,8 @@ def rail_profile(spec: str, step_mm: float = 0.01) -> Rail:
         prof = Profile.from_mm(np.concatenate(ys), np.concatenate(zs), spec, src, kind="rail")
         return Rail(prof, float(np.arctan(1 / 20)))
     p = Path(spec)
-    if p.suffix.lower() == ".ban":
-        return Rail(read_miniprof_ban(p), 0.0)
+    if p.suffix.lower() in (".whl", ".prw"):
+        raise InputError(f"rail profile '{spec}': a {p.suffix} file holds a wheel profile, not a rail")
     if p.suffix.lower() in READERS:
         prof = read_profile(p)
         if prof.kind != "rail":
@@ -140,29 +140,3 @@ def rail_profile(spec: str, step_mm: float = 0.01) -> Rail:
         f"unknown rail profile '{spec}': not a named rail ({', '.join(RAIL_NAMES)}) nor a rail file (.csv, .prr, .ban)"
     )
 
-
-def read_miniprof_ban(path) -> Profile:
-    """Read a MiniProf .ban rail file: ``key=value`` header lines, then 'y z' pairs in mm (a leading '"' is a
-    continuation mark and is ignored). The file's frame is kept (z positive down)."""
-    path = Path(path)
-    try:
-        lines = path.read_text(errors="replace").splitlines()
-    except OSError as e:
-        raise InputError(f"rail file '{path}': cannot be read ({e.strerror})") from e
-    pts = []
-    for n, line in enumerate(lines, 1):
-        s = line.strip().lstrip('"').strip()
-        if not s or "=" in s:
-            continue
-        parts = s.replace(",", " ").split()
-        try:
-            pts.append((float(parts[0]), float(parts[1])))
-        except (ValueError, IndexError) as e:
-            raise InputError(f"rail file '{path}', line {n}: {line!r} is not a point 'y z'") from e
-    if not pts:
-        raise InputError(f"rail file '{path}': no points")
-    a = np.asarray(pts)
-    try:
-        return Profile.from_mm(a[:, 0], a[:, 1], path.stem, f"MiniProf file {path.name}", kind="rail")
-    except InputError as e:
-        raise InputError(f"rail file '{path}': {e}") from e

@@ -302,6 +302,7 @@ class Simulation:
         self.law = law_data(self.settings.creep_model)
         self.creep_rate = creep_rate_coefficient(model, wrt, self.settings)
         self.state = np.zeros(2 * model.nb * K.NQ)
+        self.compile_s = 0.0  # wall time of the last run's kernel warm-up (compilation or cache load)
         self.t = 0.0
         self.rec_every = max(1, int(round(1.0 / (self.settings.output_hz * self.settings.dt))))
         self._settle()
@@ -391,6 +392,7 @@ class Simulation:
         rec = np.zeros((n_total // rec_every + 2, nrec))
         chunk = max(rec_every, int(round(chunk_s / st_.dt)) // rec_every * rec_every)
         done, j, status, reason = 0, 0, K.OK, "completed"
+        self.compile_s = self._warm_up(rec)
         t0 = time.perf_counter()
         while done < n_total:
             n = min(chunk, n_total - done)
@@ -419,6 +421,16 @@ class Simulation:
             reason = f"stopped at t = {self.t:.3f} s: speed fell below {st_.v_min} m/s"
         return self._result(rec[:j], wall, STATUS[status], reason)
 
+    def _warm_up(self, rec) -> float:
+        """Compile the integrator (or load it from numba's cache) before the clock starts: a call of zero
+        steps. Returns its wall time, s (0 when this process has it already), so that the run's wall time
+        and real-time factor are the integration's alone."""
+        if K.integrate.signatures:
+            return 0.0
+        t0 = time.perf_counter()
+        K.integrate(self.state.copy(), self.t, 0, self.settings.dt, self.rec_every, rec, *self.args())
+        return time.perf_counter() - t0
+
     def _result(self, rec, wall, status, reason):
         m = self.model
         meta = dict(output_hz=1.0 / (self.rec_every * self.settings.dt),
@@ -426,7 +438,8 @@ class Simulation:
                     speed0=float(self.par[K.P_V0]), accel=float(self.par[K.P_ACC]), s_start=self.s_start,
                     static_approach=self.dz0, wheel_load=m.wheel_load, r_ref=self.wrt.r_ref,
                     track=self.track.description, contact_damping=self.settings.contact_damping,
-                    body_x=m.bodies[:, 4].tolist(), wheelset_bodies=m.ws.tolist(), **{
+                    body_x=m.bodies[:, 4].tolist(), wheelset_bodies=m.ws.tolist(),
+                    compile_s=self.compile_s, **{
                         f"table_{k}": str(v) for k, v in self.wrt.meta.items()})
         return RunResult(rec, m.nb, m.nw, m.floor.shape[0], m.names, m.floor_names, status, reason, wall, meta)
 
