@@ -33,9 +33,9 @@ test-cluster: $(STAMP)
 bench: $(STAMP)
 	for b in bench/bench_*.py; do $(BIN)/python $$b || exit 1; done
 
+## lint: Snakemake's linter (all but the per-rule conda lint, see tests/test_pipeline.py) and snakefmt
 lint: $(STAMP)
-	$(BIN)/snakemake --lint
-	$(BIN)/snakefmt --check Snakefile rules
+	$(BIN)/python -m pytest -q tests/test_pipeline.py -k "lint or snakefmt"
 
 report: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --report results/snakemake-report.zip

@@ -110,9 +110,14 @@ track:
 
 weights:
   pareto: [vcr, fde]         # two objectives whose surrogate Pareto front is shown with the recommendations
-  cases:
+  cases:                     # a --configfile's cases replace config.yaml's whole: here the paper's seven
     all_equal: {wt: 1, wf: 1, fsu: 1, Q: 1, H: 1, fde: 1, eta: 1, vcr: 1, Nmv: 1, CCI: 1, RD: 1}
+    shape_stability: {wt: 25, wf: 25, CCI: 50}
+    total_wear: {w: 100}
+    oor: {RD: 100}
     oor_shape_stability: {CCI: 50, RD: 50}
+    stability_safety: {fde: 50, vcr: 50}
+    stability_safety_shape: {fde: 33, vcr: 33, CCI: 33}
 
 wear:
   profiles: recommended

@@ -3,6 +3,7 @@
 from pathlib import Path
 
 import pandas as pd
+import yaml
 
 from snakemake.exceptions import WorkflowError
 
@@ -10,8 +11,29 @@ from wpfts.errors import InputError
 from wpfts.geometry.layout import track_params
 from wpfts.optimise.design import check_bounds, latin_hypercube_design, read_design
 from wpfts.profiles import wheel_profile
+from wpfts.flexible.oor import DEFAULT_FILE as OOR_FILE
+from wpfts.flexible.track import DEFAULT_FILE as FLEXIBLE_TRACK_FILE
+from wpfts.flexible.wheelset import DEFAULT_FILE as WHEELSET_FILE
 from wpfts.profiles.formats import READERS
+from wpfts.vehicle.parameters import DEFAULT_FILE as VEHICLE_FILE
 
+
+def replace_whole(config, section, key):
+    """config[section][key] as the last --configfile that sets it has it, not merged over config.yaml's:
+    Snakemake merges mappings key by key, which would keep every inherited entry (config/README.md).
+    """
+    for path in reversed(list(workflow.overwrite_configfiles)):
+        try:
+            own = yaml.safe_load(Path(path).read_text()) or {}
+        except (OSError, yaml.YAMLError) as e:
+            raise WorkflowError(f"--configfile '{path}': cannot be read ({e})")
+        if isinstance(own.get(section), dict) and key in own[section]:
+            config[section][key] = own[section][key]
+            return
+
+
+# a small config names its own weight cases and drops the paper's seven
+replace_whole(config, "weights", "cases")
 validate(config, "../config/schema.yaml")
 
 RUN = config["run"]["name"]
@@ -50,6 +72,23 @@ TRACK_PARAMS = track_params(config)
 # the vehicle keys a run at other than the design speed depends on (critical speed): not speed or length
 VEHICLE_MODEL = {
     k: config["vehicle"][k] for k in ("parameters", "dt_s", "contact_damping_kNs_per_m")
+}
+
+
+def rail_files(*specs):
+    """The rails of `specs` that are files (a named rail is none): inputs, so an edit re-runs the rule."""
+    return [str(r) for r in specs if Path(str(r)).suffix.lower() in READERS]
+
+
+# The data files the jobs read, as inputs of the rules that read them: an in-place edit re-runs exactly
+# what depends on it (a file named in config, or the project's default in resources/).
+DATA = {
+    "vehicle": config["vehicle"]["parameters"] or str(VEHICLE_FILE),
+    "rail": rail_files(config["rail"]["profile"]),
+    "comparison_rails": rail_files(*config["geometry"]["comparison_rails"]),
+    "wheelset": config["rd"]["wheelset_file"] or str(WHEELSET_FILE),
+    "flexible_track": config["rd"]["track_file"] or str(FLEXIBLE_TRACK_FILE),
+    "oor": config["rd"]["oor_file"] or str(OOR_FILE),
 }
 
 

@@ -10,8 +10,6 @@ rule design:
         f"{LOGS}/design.log",
     benchmark:
         f"{BENCH}/design.tsv"
-    conda:
-        "../envs/wpfts.yaml"
     params:
         samples=config["design"]["samples"],
         bounds=config["design"]["bounds"],

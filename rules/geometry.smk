@@ -5,14 +5,13 @@
 rule contact_table:
     input:
         profile=f"{RES}/profiles/{{pid}}.csv",
+        rail_files=DATA["rail"],
     output:
         f"{RES}/geometry/{{pid}}.h5",
     log:
         f"{LOGS}/contact_table/{{pid}}.log",
     benchmark:
         f"{BENCH}/contact_table/{{pid}}.tsv"
-    conda:
-        "../envs/wpfts.yaml"
     params:
         track=TRACK_PARAMS,
         range_mm=config["geometry"]["range_mm"],
@@ -41,8 +40,6 @@ rule conicity_summary:
         f"{LOGS}/conicity_summary.log",
     benchmark:
         f"{BENCH}/conicity_summary.tsv"
-    conda:
-        "../envs/wpfts.yaml"
     params:
         track=TRACK_PARAMS,
         cci=config["cci"],
@@ -53,6 +50,7 @@ rule conicity_summary:
 rule rail_comparison:
     input:
         baseline=f"{RES}/profiles/baseline.csv",
+        rail_files=DATA["comparison_rails"],
     output:
         table=f"{RES}/geometry/rail_comparison.csv",
         figure=f"{RES}/geometry/rail_comparison.png",
@@ -60,8 +58,6 @@ rule rail_comparison:
         f"{LOGS}/rail_comparison.log",
     benchmark:
         f"{BENCH}/rail_comparison.tsv"
-    conda:
-        "../envs/wpfts.yaml"
     params:
         track=TRACK_PARAMS,
         rails=config["geometry"]["comparison_rails"],
@@ -89,8 +85,6 @@ rule cci:
         f"{LOGS}/cci/{{pid}}.log",
     benchmark:
         f"{BENCH}/cci/{{pid}}.tsv"
-    conda:
-        "../envs/wpfts.yaml"
     params:
         cci=config["cci"],
         rail=f"{config['rail']['profile']} {config['rail']['cant']}",

@@ -15,7 +15,5 @@ rule objective_table:
         f"{LOGS}/objective_table.log",
     benchmark:
         f"{BENCH}/objective_table.tsv"
-    conda:
-        "../envs/wpfts.yaml"
     script:
         "../scripts/objective_table.py"

@@ -11,8 +11,6 @@ rule surrogates:
         f"{LOGS}/surrogates.log",
     benchmark:
         f"{BENCH}/surrogates.tsv"
-    conda:
-        "../envs/wpfts.yaml"
     params:
         bounds=config["design"]["bounds"],
     script:
@@ -35,8 +33,6 @@ rule recommend:
         f"{LOGS}/recommend/{{case}}.log",
     benchmark:
         f"{BENCH}/recommend/{{case}}.tsv"
-    conda:
-        "../envs/wpfts.yaml"
     params:
         case=lambda wc: config["weights"]["cases"][wc.case],
         bounds=config["design"]["bounds"],
@@ -53,8 +49,6 @@ checkpoint recommendations:
         f"{RES}/optimisation/recommendations.csv",
     log:
         f"{LOGS}/recommendations.log",
-    conda:
-        "../envs/wpfts.yaml"
     script:
         "../scripts/recommendations.py"
 
@@ -66,8 +60,6 @@ rule recommended_profile:
         f"{RES}/profiles/rec-{{rid}}.csv",
     log:
         f"{LOGS}/profile/rec-{{rid}}.log",
-    conda:
-        "../envs/wpfts.yaml"
     params:
         alpha1=recommended_alpha("alpha1"),
         alpha2=recommended_alpha("alpha2"),
@@ -84,17 +76,28 @@ rule verification:
         long=f"{RES}/optimisation/verification.csv",
     log:
         f"{LOGS}/verification.log",
-    conda:
-        "../envs/wpfts.yaml"
     params:
         limits=config["profiles"]["en15313_limits"],
     script:
         "../scripts/verification.py"
 
 
+rule run_config:
+    output:
+        f"{RES}/config.yaml",
+    log:
+        f"{LOGS}/run_config.log",
+    localrule: True
+    params:
+        config=config,
+    script:
+        "../scripts/run_config.py"
+
+
 rule report:
     input:
         unpack(report_inputs),
+        config_copy=f"{RES}/config.yaml",
         table=f"{RES}/objectives/table.parquet",
         verification=f"{RES}/optimisation/verification.parquet",
         pareto=f"{RES}/optimisation/pareto.png",
@@ -124,13 +127,13 @@ rule report:
         ),
     log:
         f"{LOGS}/report.log",
-    conda:
-        "../envs/wpfts.yaml"
     params:
         run=RUN,
         baseline=config["baseline"]["profile"],
         rail=f"{config['rail']['profile']} {config['rail']['cant']}",
         pareto=config["weights"]["pareto"],
+        bounds=config["design"]["bounds"],
+        basedir=workflow.basedir,
     script:
         "../scripts/report.py"
 
@@ -149,8 +152,6 @@ rule pareto:
         ),
     log:
         f"{LOGS}/pareto.log",
-    conda:
-        "../envs/wpfts.yaml"
     params:
         pair=config["weights"]["pareto"],
         bounds=config["design"]["bounds"],

@@ -10,8 +10,6 @@ rule baseline_profile:
         f"{LOGS}/baseline_profile.log",
     benchmark:
         f"{BENCH}/baseline_profile.tsv"
-    conda:
-        "../envs/wpfts.yaml"
     params:
         spec=config["baseline"]["profile"],
         step_mm=config["baseline"]["step_mm"],
@@ -28,8 +26,6 @@ rule profile:
         f"{LOGS}/profile/s{{sid}}.log",
     benchmark:
         f"{BENCH}/profile/s{{sid}}.tsv"
-    conda:
-        "../envs/wpfts.yaml"
     params:
         alpha1=design_value("alpha1"),
         alpha2=design_value("alpha2"),
@@ -55,8 +51,6 @@ rule profile_summary:
         f"{LOGS}/profile_summary.log",
     benchmark:
         f"{BENCH}/profile_summary.tsv"
-    conda:
-        "../envs/wpfts.yaml"
     params:
         limits=config["profiles"]["en15313_limits"],
     script:
@@ -76,8 +70,6 @@ rule rsft_figure:
         f"{LOGS}/rsft_figure.log",
     benchmark:
         f"{BENCH}/rsft_figure.tsv"
-    conda:
-        "../envs/wpfts.yaml"
     params:
         alpha1=config["profiles"]["rsft_figure_alpha1"],
     script:

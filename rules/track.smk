@@ -13,8 +13,6 @@ rule track:
         f"{LOGS}/track.log",
     benchmark:
         f"{BENCH}/track.tsv"
-    conda:
-        "../envs/wpfts.yaml"
     params:
         curves=config["track"]["curves"],
         straight_m=config["track"]["straight_m"],

@@ -5,6 +5,8 @@ rule track_run:
     input:
         profile=f"{RES}/profiles/{{pid}}.csv",
         irregularities=f"{RES}/track/irregularities.h5",
+        vehicle_file=DATA["vehicle"],
+        rail_files=DATA["rail"],
     output:
         run=f"{RES}/runs/{{pid}}.h5",
         figure=f"{RES}/runs/{{pid}}.png",
@@ -12,8 +14,6 @@ rule track_run:
         f"{LOGS}/track_run/{{pid}}.log",
     benchmark:
         f"{BENCH}/track_run/{{pid}}.tsv"
-    conda:
-        "../envs/wpfts.yaml"
     threads: 1
     resources:
         mem_mb=2000,
@@ -30,6 +30,7 @@ rule track_run:
 rule track_objectives:
     input:
         run=f"{RES}/runs/{{pid}}.h5",
+        vehicle_file=DATA["vehicle"],
     output:
         row=f"{RES}/objectives/track/{{pid}}.parquet",
         distribution=f"{RES}/objectives/track/{{pid}}_ydist.csv",
@@ -43,8 +44,6 @@ rule track_objectives:
         f"{LOGS}/track_objectives/{{pid}}.log",
     benchmark:
         f"{BENCH}/track_objectives/{{pid}}.tsv"
-    conda:
-        "../envs/wpfts.yaml"
     threads: 1
     resources:
         mem_mb=2000,
@@ -58,6 +57,8 @@ rule track_objectives:
 rule critical_speed:
     input:
         profile=f"{RES}/profiles/{{pid}}.csv",
+        vehicle_file=DATA["vehicle"],
+        rail_files=DATA["rail"],
     output:
         row=f"{RES}/objectives/stability/{{pid}}.parquet",
         figure=report(
@@ -70,8 +71,6 @@ rule critical_speed:
         f"{LOGS}/critical_speed/{{pid}}.log",
     benchmark:
         f"{BENCH}/critical_speed/{{pid}}.tsv"
-    conda:
-        "../envs/wpfts.yaml"
     threads: 1
     resources:
         mem_mb=1000,
@@ -88,6 +87,11 @@ rule critical_speed:
 rule rd:
     input:
         profile=f"{RES}/profiles/{{pid}}.csv",
+        vehicle_file=DATA["vehicle"],
+        rail_files=DATA["rail"],
+        wheelset_file=DATA["wheelset"],
+        track_file=DATA["flexible_track"],
+        oor_file=DATA["oor"],
     output:
         row=f"{RES}/objectives/rd/{{pid}}.parquet",
         curves=f"{RES}/objectives/rd/{{pid}}_oor.csv",
@@ -101,8 +105,6 @@ rule rd:
         f"{LOGS}/rd/{{pid}}.log",
     benchmark:
         f"{BENCH}/rd/{{pid}}.tsv"
-    conda:
-        "../envs/wpfts.yaml"
     threads: 1
     resources:
         mem_mb=1500,

@@ -5,6 +5,8 @@ rule wear:
     input:
         profile=f"{RES}/profiles/{{pid}}.csv",
         irregularities=f"{RES}/track/irregularities.h5",
+        vehicle_file=DATA["vehicle"],
+        rail_files=DATA["rail"],
     output:
         summary=f"{RES}/wear/{{pid}}/summary.json",
         evolution=f"{RES}/wear/{{pid}}/evolution.parquet",
@@ -20,8 +22,6 @@ rule wear:
         f"{LOGS}/wear/{{pid}}.log",
     benchmark:
         f"{BENCH}/wear/{{pid}}.tsv"
-    conda:
-        "../envs/wpfts.yaml"
     threads: 1
     resources:
         mem_mb=2500,
@@ -50,8 +50,6 @@ rule wear_comparison:
         ),
     log:
         f"{LOGS}/wear_comparison.log",
-    conda:
-        "../envs/wpfts.yaml"
     params:
         total_km=config["wear"]["total_km"],
     script:

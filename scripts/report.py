@@ -3,14 +3,17 @@ response and recommendations, predicted against simulated objectives, the recomm
 conicity against the baseline (a table like the paper's Table 2)."""
 
 import base64
+import hashlib
 import html
 import json
+import subprocess
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 from _helpers import run
 
+from wpfts import __version__
 from wpfts.assess.table import OBJECTIVE_ORDER
 from wpfts.files import atomic_path
 from wpfts.geometry.conicity import CURVE_AMPLITUDES, annex_b
@@ -50,6 +53,42 @@ def _table(df: pd.DataFrame) -> str:
     return df.to_html(index=False, border=0, classes="t", float_format=lambda v: f"{v:.4g}", na_rep="–")
 
 
+def _in_units(df: pd.DataFrame) -> pd.DataFrame:
+    """Objective columns (and their ``pred_`` predictions) in the report's units, named with them."""
+    out = df.copy()
+    for col in df.columns:
+        base = col[5:] if col.startswith("pred_") else col
+        if base in UNIT_SCALE:
+            k, unit = UNIT_SCALE[base]
+            out[col] = pd.to_numeric(df[col], errors="coerce") * k
+            out = out.rename(columns={col: f"{'predicted ' if col != base else ''}{base} [{unit}]"})
+    return out
+
+
+def _commit(scriptdir) -> str:
+    """The workflow's git commit (with '+changes' when its tree differs from it), or 'unknown'."""
+    try:
+        sha = subprocess.run(["git", "-C", str(scriptdir), "rev-parse", "--short=12", "HEAD"], capture_output=True,
+                             text=True, timeout=10, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", str(scriptdir), "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True, timeout=10).stdout.strip()
+        return sha + ("+changes" if dirty else "")
+    except (OSError, subprocess.SubprocessError):
+        return "unknown (not a git checkout)"
+
+
+def on_bounds(rec, bounds, rel_tol: float = 1e-3) -> list[str]:
+    """The design bounds a recommendation sits on, e.g. ['α2 = 1.02 (upper)']."""
+    out = []
+    for key, sym in (("alpha1", "α1"), ("alpha2", "α2")):
+        lo, hi = bounds[key]
+        tol = rel_tol * (hi - lo)
+        for side, b in (("lower", lo), ("upper", hi)):
+            if abs(float(rec[key]) - b) <= tol:
+                out.append(f"{sym} = {b:g} ({side})")
+    return out
+
+
 def main(snakemake, log):
     inp = snakemake.input
     table, units = read_parquet(inp.table)
@@ -57,10 +96,16 @@ def main(snakemake, log):
     missing = [c for c in OBJECTIVE_ORDER if c not in table.columns]
     ver = read_parquet(inp.verification)[0]
     base = table[table.sid == -1].iloc[0]
+    cfg_text = Path(inp.config_copy).read_text()
+    cfg_hash = hashlib.sha256(cfg_text.encode()).hexdigest()
+    bounds = snakemake.params.bounds
     parts = ["<html><head><meta charset='utf-8'><title>WPFTS-open report</title><style>"
              "body{font-family:sans-serif;max-width:1100px;margin:auto} table.t{border-collapse:collapse;font-size:12px}"
              "table.t td,table.t th{padding:2px 6px;border-bottom:1px solid #ddd;text-align:right}</style></head><body>",
              f"<h1>WPFTS-open: {html.escape(snakemake.params.run)}</h1>",
+             f"<p class='prov'>wpfts {html.escape(__version__)}, commit {html.escape(_commit(snakemake.params.basedir))}; "
+             f"configuration <a href='config.yaml'>config.yaml</a> (sha256 {cfg_hash[:12]}, in full at the end of "
+             "this page).</p>",
              f"<p>Baseline {html.escape(snakemake.params.baseline)} on {html.escape(snakemake.params.rail)}; "
              f"{int((table.sid >= 0).sum())} samples, {int(((table.sid >= 0) & (table.status == 'ok')).sum())} "
              f"computed, {int(((table.sid >= 0) & table.feasible).sum())} feasible (EN 15313 dimensions and "
@@ -72,12 +117,21 @@ def main(snakemake, log):
     # Table 2: baseline and each recommendation, simulated (predicted)
     rows = [{"profile": "baseline", "α1": "", "α2": "", **{f"{c} [{UNIT_SCALE[c][1]}]": _fmt(base[c], c) for c in objs},
              **_vcr_note(base), "feasible": bool(base.feasible)}]
+    flagged = []
     for _, r in ver.iterrows():
+        edge = on_bounds(r, bounds)
         rows.append({"profile": r.rid, "α1": f"{r.alpha1:.4f}", "α2": f"{r.alpha2:.4f}",
                      **{f"{c} [{UNIT_SCALE[c][1]}]": f"{_fmt(r[c], c)} ({_fmt(r.get('pred_' + c), c)})" for c in objs},
-                     **_vcr_note(r), "feasible": bool(r.feasible)})
+                     **_vcr_note(r), "feasible": bool(r.feasible), "on a design bound": ", ".join(edge) or "–"})
+        if edge:
+            flagged.append(f"{r.rid} ({', '.join(edge)})")
     parts += ["<h2>Baseline and recommended profiles (simulated; in brackets the surrogate's prediction)</h2>",
               _table(pd.DataFrame(rows))]
+    if flagged:
+        parts.append(
+            f"<p class='flag'><b>On a design bound:</b> {html.escape('; '.join(flagged))}. The optimum of these "
+            "weight cases may lie outside the design space: widen <code>design.bounds</code> (within the "
+            "method's ranges) and run again to see whether it does.</p>")
     # recommended profiles and conicity
     prof = {Path(p).stem: read_profile(p) for p in inp.rec_profiles}
     curves = {}
@@ -104,11 +158,15 @@ def main(snakemake, log):
         v = ver[ver.case == d["case"]]
         if len(v):
             cols = ["rid", "alpha1", "alpha2", *[x for c in objs for x in (f"pred_{c}", c)], "feasible"]
-            parts.append(_table(v[[c for c in cols if c in v.columns]]))
+            parts.append(_table(_in_units(v[[c for c in cols if c in v.columns]])))
     parts += ["<h2>Baseline runs</h2>", *[_img(p) for p in inp.baseline_figures],
               "<h2>Objective table (all profiles)</h2>",
-              f"<p>Units: {html.escape(', '.join(f'{k} [{u}]' for k, u in units.items()))}</p>",
-              _table(table[["sid", "alpha1", "alpha2", "status", "feasible", *objs]]), "</body></html>"]
+              "<p>In the units of the tables above; the objective table files keep SI units "
+              f"({html.escape(', '.join(f'{k} [{u}]' for k, u in units.items() if k in objs))}).</p>",
+              _table(_in_units(table[["sid", "alpha1", "alpha2", "status", "feasible", *objs]])),
+              "<h2>Configuration of this run</h2>",
+              f"<details><summary>config.yaml (sha256 {cfg_hash})</summary><pre>{html.escape(cfg_text)}</pre></details>",
+              "</body></html>"]
     with atomic_path(snakemake.output.html) as tmp:
         tmp.write_text("\n".join(parts))
     log.info("report with %d cases, %d recommendations", len(inp.cases), len(ver))

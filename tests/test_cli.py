@@ -1,6 +1,7 @@
 """The wpfts command line."""
 
 import json
+import re
 import subprocess
 import sys
 
@@ -55,6 +56,10 @@ def test_simulate_and_evaluate(tmp_path, capsys):
     assert "real-time factor" in capsys.readouterr().out
     out = tmp_path / "o.json"
     assert main(["evaluate", "--wheel", "S1002", "--config", str(cfg), "--out", str(out)]) == 0
+    err = capsys.readouterr().err
+    # a line per stage on stderr, each with the elapsed time
+    stages = re.findall(r"^\[\s*\d+\.\d s\] (track run|critical speed|RD|preparing)", err, re.M)
+    assert {"preparing", "track run", "critical speed", "RD"} <= set(stages), err
     d = json.loads(out.read_text())
     assert list(d["objectives"]) == ["wt", "wf", "fsu", "Q", "H", "fde", "eta", "vcr", "Nmv", "CCI", "RD"]
     assert set(d["units"]) == set(d["objectives"]) and d["units"]["vcr"] == "km/h"
@@ -88,3 +93,14 @@ def test_creep_exact_table_and_batch(tmp_path, capsys):
     (tmp_path / "bad.csv").write_text("a_m,b_m,N_N\n1,1,1\n")
     assert main(["creep", "--model", "table", "--cases", str(tmp_path / "bad.csv"), "--out", str(out)]) == 2
     assert "missing column(s) xi, eta, phi_per_m" in capsys.readouterr().err
+
+
+def test_dimensions_of_a_measured_wheel(data_dir, capsys):
+    """`wpfts dimensions FILE.whl`: MiniProf's own Sd/Sh/qR within 0.3 mm; dropped points said as warnings."""
+    f = data_dir / "whl_left_iter288.whl"
+    assert main(["dimensions", str(f), "--json"]) == 0
+    cap = capsys.readouterr()
+    d = json.loads(cap.out)[str(f)]
+    assert d["Sd_mm"] == pytest.approx(36.4023, abs=0.3) and d["Sh_mm"] == pytest.approx(28.3512, abs=0.3)
+    assert d["qR_mm"] == pytest.approx(5.4454, abs=0.3)
+    assert "wpfts dimensions: warning: wheel file" in cap.err and "back face cut" in cap.err

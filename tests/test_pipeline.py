@@ -27,7 +27,7 @@ GEOMETRY = ("results/test/profiles/summary.csv", "results/test/geometry/conicity
 #: jobs come after the checkpoint, so a dry run does not list them)
 # wear_comparison takes the recommendations after the checkpoint, as the report does
 OPTIMISATION = {"surrogates": 1, "recommend": 7, "recommendations": 1, "verification": 1, "pareto": 1, "report": 1,
-                "wear_comparison": 1}
+                "wear_comparison": 1, "run_config": 1}
 
 
 def smk(workdir, *args, check=True):
@@ -61,9 +61,18 @@ def write_config(workdir, **changes):
     return f
 
 
+#: the one lint the workflow keeps: its software environment is the project's .venv (``make``), not a conda
+#: env or container per rule (the Snakefile imports wpfts when it is parsed, so the package must be installed
+#: where snakemake runs anyway; a per-rule conda env was never tested and was removed)
+ACCEPTED_LINTS = {"Specify a conda environment or container for each rule."}
+
+
 def test_lint(tmp_path):
     r = smk(tmp_path, "--lint", check=False)
-    assert r.returncode == 0, r.stdout + r.stderr
+    out = r.stdout + r.stderr
+    lints = set(re.findall(r"^\s+\* (.+?):$", out, re.M))
+    assert lints <= ACCEPTED_LINTS, out
+    assert r.returncode == 0 or lints, out
 
 
 def test_snakefmt():
@@ -82,7 +91,7 @@ def test_run(tmp_path_factory):
 
 
 def test_run_outputs(test_run):
-    wd, _ = test_run
+    wd, cfg = test_run
     res = wd / "results" / "test"
     design = pd.read_csv(res / "design.csv", comment="#")
     assert list(design.columns) == ["sid", "alpha1", "alpha2"] and len(design) == 10
@@ -127,6 +136,24 @@ def test_run_outputs(test_run):
     assert ver.RD.notna().all()
     html = (res / "report.html").read_text()
     assert "Baseline and recommended profiles" in html and html.count("data:image/png;base64") >= 8
+    # provenance: version, commit, the run's configuration (its hash, a link to the copy beside the page)
+    from wpfts import __version__
+
+    cfg_copy = (res / "config.yaml").read_text()
+    assert f"wpfts {__version__}, commit " in html and "<a href='config.yaml'>" in html
+    assert yaml.safe_load(cfg_copy)["run"]["name"] == "test"
+    import hashlib
+
+    assert hashlib.sha256(cfg_copy.encode()).hexdigest() in html
+    # units as in the main table (kN, kJ), never raw SI in the per-case tables
+    assert "Q [kN]" in html and "predicted wt [kJ]" in html
+    # every recommendation on a design bound is flagged
+    b = yaml.safe_load(cfg.read_text())["design"]["bounds"]
+    edge = [r.rid for r in ver.itertuples() if any(abs(getattr(r, k) - v) <= 1e-3 * (b[k][1] - b[k][0])
+                                                   for k in ("alpha1", "alpha2") for v in b[k])]
+    assert ("On a design bound" in html) == bool(edge)
+    for rid in edge:
+        assert rid in html.split("On a design bound", 1)[1].split("</p>", 1)[0]
     assert (res / "objectives" / "table.csv").stat().st_size > 0
     for sub, f in (("track", "baseline.png"), ("track", "s0_ydist.csv"), ("cci", "s1.png"), ("stability", "s2.png"),
                    ("rd", "s3.png"), ("rd", "baseline_oor.csv")):
@@ -136,6 +163,40 @@ def test_run_outputs(test_run):
         with h5py.File(wd / "results" / "test" / "runs" / f"{pid}.h5", "r") as f:
             assert f.attrs["status"] == "ok"
             assert f["contact/Q"].shape[1:] == (4, 2, 2)
+
+
+CHROMIUM, CHROMEDRIVER = Path("/usr/bin/chromium"), Path("/usr/bin/chromedriver")
+
+
+def test_report_in_a_headless_browser(test_run):
+    """report.html in real headless Chromium: no console errors, every figure decoded, the tables there."""
+    if not (CHROMIUM.is_file() and CHROMEDRIVER.is_file()):
+        pytest.skip("no Chromium here: install Debian's chromium and chromium-driver (.ci/run does) to run this test")
+    webdriver = pytest.importorskip("selenium.webdriver", reason="selenium is in the test extras: pip install -e '.[test]'")
+    from selenium.webdriver.chrome.service import Service
+
+    wd, _ = test_run
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = str(CHROMIUM)
+    for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+              "--disable-background-networking", "--disable-component-update", "--disable-sync",
+              f"--user-data-dir={wd / 'chromium-profile'}"):
+        opts.add_argument(a)
+    opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    driver = webdriver.Chrome(service=Service(str(CHROMEDRIVER)), options=opts)
+    try:
+        driver.get((wd / "results" / "test" / "report.html").resolve().as_uri())
+        images = driver.execute_script(
+            "return Array.from(document.images).map(i => [i.complete, i.naturalWidth, i.naturalHeight]);")
+        tables = driver.execute_script("return document.querySelectorAll('table.t').length;")
+        title = driver.title
+        errors = [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
+    finally:
+        driver.quit()
+    assert title == "WPFTS-open report"
+    assert len(images) >= 8 and all(ok and w > 0 and h > 0 for ok, w, h in images), images
+    assert tables >= 3
+    assert errors == [], errors
 
 
 def test_snakemake_report(test_run):
@@ -198,7 +259,62 @@ def test_weight_change_reruns_no_sample_simulation(test_run):
     wd, _ = test_run
     cfg = write_config(wd, **{"weights.cases.total_wear": {"w": 100, "fde": 10}})
     assert planned(wd, cfg) == {"recommend": 1, "recommendations": 1, "verification": 1, "pareto": 1, "report": 1,
-                                "wear_comparison": 1, "all": 1}
+                                "wear_comparison": 1, "run_config": 1, "all": 1}
+
+
+def test_configfile_replaces_the_weight_cases_whole(test_run):
+    """A config naming one weight case runs that one, not the seven it would inherit by Snakemake's merge."""
+    wd, _ = test_run
+    cfg = yaml.safe_load((REPO / "config" / "test.yaml").read_text())
+    cfg["weights"]["cases"] = {"total_wear": {"w": 100}}
+    f = wd / "one_case.yaml"
+    f.write_text(yaml.safe_dump(cfg, sort_keys=False))
+    jobs = planned(wd, f)
+    assert jobs.get("recommend") == 1 and "track_run" not in jobs
+
+
+def _planned_after_edit(wd, cfg, path):
+    """The dry-run jobs after an in-place edit of `path` (a blank line appended: new content, same data),
+    the file's bytes restored afterwards. Snakemake compares checksums, so a touch alone would not count."""
+    original = path.read_bytes()
+    try:
+        path.write_bytes(original + b"\n")
+        return planned(wd, cfg)
+    finally:
+        path.write_bytes(original)
+
+
+@pytest.mark.parametrize("key,rules", [
+    ("vehicle", {"track_run", "track_objectives", "critical_speed", "rd"}),
+    ("wheelset", {"rd"}),
+    ("flexible_track", {"rd"}),
+    ("oor", {"rd"}),
+])
+def test_data_file_edit_reruns_its_rules(test_run, key, rules):
+    """Each data file a job reads is an input of its rules: editing it re-runs exactly those (on every profile)
+    and what follows from their results, never the profiles, the geometry or the track."""
+    from wpfts.flexible.oor import DEFAULT_FILE as OOR
+    from wpfts.flexible.track import DEFAULT_FILE as TRACK
+    from wpfts.flexible.wheelset import DEFAULT_FILE as WHEELSET
+    from wpfts.vehicle.parameters import DEFAULT_FILE as VEHICLE
+
+    path = {"vehicle": VEHICLE, "wheelset": WHEELSET, "flexible_track": TRACK, "oor": OOR}[key]
+    wd, cfg = test_run
+    jobs = _planned_after_edit(wd, cfg, Path(path))
+    sims = {"track_run", "track_objectives", "critical_speed", "rd", "contact_table", "profile", "track"}
+    assert {r for r in sims if r in jobs} == rules, jobs
+    assert all(jobs[r] == 11 for r in rules) and jobs.get("objective_table") == 1
+
+
+def test_rail_file_edit_reruns_the_geometry(tmp_path, data_dir):
+    rail = tmp_path / "my_rail.prr"
+    shutil.copy(data_dir / "MBench_UIC60_v3.prr", rail)
+    cfg = write_config(tmp_path, **{"rail.profile": str(rail)})
+    smk(tmp_path, "--cores", "2", *GEOMETRY, "--configfile", str(cfg))
+    assert planned(tmp_path, cfg, *GEOMETRY) == {}
+    rail.write_text(rail.read_text() + "! edited\n")  # a comment line: new content, the same rail
+    jobs = planned(tmp_path, cfg, *GEOMETRY)
+    assert jobs.get("contact_table") == 11 and "profile" not in jobs and "baseline_profile" not in jobs
 
 
 def test_touch_without_change_reruns_nothing(test_run):

@@ -247,6 +247,8 @@ def _cmd_recommend(args) -> int:
     b = [float(v) for v in args.bounds.split(",")]
     if len(b) != 4:
         raise InputError(f"--bounds '{args.bounds}': four numbers a1_lo,a1_hi,a2_lo,a2_hi")
+    if not (b[0] < b[1] and b[2] < b[3]):
+        raise InputError(f"--bounds '{args.bounds}': each lower bound must be below its upper bound (a1_lo < a1_hi, a2_lo < a2_hi)")
     limits = None
     if Path(args.config).is_file():  # the EN 15313 limits of the config bound the recommendations
         limits = (yaml.safe_load(Path(args.config).read_text()) or {}).get("profiles", {}).get("en15313_limits")

@@ -4,6 +4,8 @@ profiles and their conicity against the baseline (Figs. 10b–19)."""
 
 from __future__ import annotations
 
+import textwrap
+
 import numpy as np
 
 from wpfts.report.figures import new_figure, save
@@ -30,7 +32,8 @@ def plot_response(net, feasible, samples, recs, bounds, path, title: str = "", g
                     color="w", fontsize=8)
     ax.set_xlabel("α1")
     ax.set_ylabel("α2")
-    ax.set_title(title + ("  (hatched: predicted infeasible)" if feasible is not None else ""), fontsize=8)
+    full = title + ("  (hatched: predicted infeasible)" if feasible is not None else "")
+    ax.set_title(textwrap.fill(full, 80), fontsize=8)  # a long weight vector wraps instead of being clipped
     ax.legend(fontsize=7, loc="upper right")
     save(fig, path)
 
