@@ -9,8 +9,8 @@ from snakemake.exceptions import WorkflowError
 
 from wpfts.errors import InputError
 from wpfts.geometry.layout import track_params
+from wpfts.inputs import check_run, check_samples
 from wpfts.optimise.design import check_bounds, latin_hypercube_design, read_design
-from wpfts.profiles import wheel_profile
 from wpfts.flexible.oor import DEFAULT_FILE as OOR_FILE
 from wpfts.flexible.track import DEFAULT_FILE as FLEXIBLE_TRACK_FILE
 from wpfts.flexible.wheelset import DEFAULT_FILE as WHEELSET_FILE
@@ -57,8 +57,6 @@ def load_design():
 
 
 try:
-    # fail at start-up, naming the input, rather than in the first job
-    wheel_profile(config["baseline"]["profile"], config["baseline"]["step_mm"] * 1e-3)
     DESIGN = load_design().set_index("sid")
 except InputError as e:
     raise WorkflowError(f"Bad input in the configuration: {e}")
@@ -90,6 +88,23 @@ DATA = {
     "flexible_track": config["rd"]["track_file"] or str(FLEXIBLE_TRACK_FILE),
     "oor": config["rd"]["oor_file"] or str(OOR_FILE),
 }
+
+
+try:
+    # every input checked now, naming it, rather than in a job that first removes earlier results
+    check_run(config, DESIGN, DATA)
+except InputError as e:
+    raise WorkflowError(f"Bad input in the configuration: {e}")
+
+
+def objective_table_for_surrogates(wildcards):
+    """The surrogates' input, after a check of the sample count: evaluated while the DAG is built, so too
+    few samples stop the run before its first job, and only when the optimisation is asked for."""
+    try:
+        check_samples(DESIGN)
+    except InputError as e:
+        raise WorkflowError(f"Bad input in the configuration: {e}")
+    return f"{RES}/objectives/table.parquet"
 
 
 def design_value(key):

@@ -4,7 +4,7 @@
 
 rule surrogates:
     input:
-        table=f"{RES}/objectives/table.parquet",
+        table=objective_table_for_surrogates,
     output:
         f"{RES}/optimisation/surrogates.json",
     log:

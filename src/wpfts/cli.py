@@ -13,6 +13,7 @@ import sys
 
 from wpfts import __version__
 from wpfts.errors import InputError
+from wpfts.files import read_yaml
 
 class Progress:
     """A line per stage of long work on stderr, with the elapsed time (stdout keeps the command's result)."""
@@ -227,7 +228,6 @@ def _cmd_recommend(args) -> int:
     from pathlib import Path
 
     import pandas as pd
-    import yaml
 
     from wpfts.optimise.recommend import recommend_profiles
     from wpfts.optimise.weights import parse_weight_list
@@ -239,7 +239,7 @@ def _cmd_recommend(args) -> int:
     if args.weights:
         case, label = parse_weight_list(args.weights), args.weights
     else:
-        cfg = yaml.safe_load(Path(args.config).read_text())
+        cfg = read_yaml(args.config, "--config")
         cases = cfg.get("weights", {}).get("cases", {})
         if args.case not in cases:
             raise InputError(f"--case '{args.case}': not in {args.config} (cases: {', '.join(cases) or 'none'})")
@@ -251,7 +251,7 @@ def _cmd_recommend(args) -> int:
         raise InputError(f"--bounds '{args.bounds}': each lower bound must be below its upper bound (a1_lo < a1_hi, a2_lo < a2_hi)")
     limits = None
     if Path(args.config).is_file():  # the EN 15313 limits of the config bound the recommendations
-        limits = (yaml.safe_load(Path(args.config).read_text()) or {}).get("profiles", {}).get("en15313_limits")
+        limits = read_yaml(args.config, "--config").get("profiles", {}).get("en15313_limits")
     res = recommend_profiles(table, case, {"alpha1": b[:2], "alpha2": b[2:]}, args.seed, limits)
     if args.json:
         print(json.dumps({"case": label, **{k: v for k, v in res.items() if not k.startswith("_")}}))
@@ -270,20 +270,12 @@ def _cmd_recommend(args) -> int:
 def _configured_inputs(args):
     """(config with ``track_params``, wheel, irregularities, vehicle section) of ``--wheel`` on ``--rail`` over
     the track of ``--config`` (``--length-km`` applied)."""
-    from pathlib import Path
-
-    import yaml
-
     from wpfts.geometry.layout import track_params
     from wpfts.profiles import wheel_profile
     from wpfts.track.irregularities import configured_irregularities
     from wpfts.track.layout import design_layout
 
-    path = Path(args.config)
-    try:
-        cfg = yaml.safe_load(path.read_text())
-    except (OSError, yaml.YAMLError) as e:
-        raise InputError(f"--config '{path}': cannot be read ({e})") from e
+    cfg = read_yaml(args.config, "--config")
     if getattr(args, "length_km", None) is not None and not args.length_km > 0:
         raise InputError(f"--length-km {args.length_km}: must be > 0")
     wheel = wheel_profile(args.wheel, cfg.get("baseline", {}).get("step_mm", 0.1) * 1e-3)
@@ -383,14 +375,20 @@ def _cmd_evaluate(args) -> int:
     progress(f"RD {rd['rd_status']}; writing {out}")
     extra.update(rd_status=rd["rd_status"], rd_reason=rd["rd_reason"], RD_wheel=rd.get("RD_wheel"))
     missing = [k for k, val in obj.items() if val is None]
+    if status == "ok" and rd["rd_status"] != "ok":
+        status = f"rigid–flexible run {rd['rd_status']}"
+    if status == "ok" and vrow.get("vcr_status") in ("derailed", "diverged"):
+        status = f"critical-speed run {vrow['vcr_status']}"
     if status == "ok" and missing:
         status = f"incomplete: {', '.join(missing)} not computed"
+    if status != "ok":  # a run that ended early: no objective values beside its status (the workflow's rule)
+        obj = {k: None for k in obj}
     doc = {"profile": wheel.name, "rail": args.rail, "objectives": obj, "units": {k: UNITS[k] for k in obj},
            "status": status, "reason": res.reason, "details": extra, "wall_time_s": time.perf_counter() - t0}
     with atomic_path(out) as tmp:
         tmp.write_text(json.dumps(doc, indent=1))
     print(json.dumps(doc, indent=1))
-    return 0 if res.status == "ok" else 1
+    return 0 if status == "ok" else 1
 
 
 def _cmd_wear(args) -> int:

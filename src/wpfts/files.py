@@ -1,4 +1,4 @@
-"""File-boundary helpers shared by every writer: atomic output.
+"""File-boundary helpers: atomic output for every writer, one YAML reader for every input mapping.
 
 Every output file is written under a temporary name in the same directory and renamed into place only when
 complete (``os.replace`` is atomic on POSIX file systems), so a run killed at any moment leaves no
@@ -12,6 +12,27 @@ import os
 import tempfile
 from pathlib import Path
 from typing import Iterator
+
+def read_yaml(path: str | os.PathLike, what: str) -> dict:
+    """A YAML file that must hold a mapping; :class:`InputError` naming ``what`` and the file otherwise
+    (missing, unreadable, a syntax error, empty, or not a mapping)."""
+    import yaml
+
+    from wpfts.errors import InputError
+
+    path = Path(path)
+    try:
+        raw = yaml.safe_load(path.read_text())
+    except OSError as e:
+        raise InputError(f"{what} '{path}': cannot be read ({e.strerror})") from e
+    except yaml.YAMLError as e:
+        raise InputError(f"{what} '{path}': not valid YAML ({e})") from e
+    if raw is None:
+        raise InputError(f"{what} '{path}': the file is empty")
+    if not isinstance(raw, dict):
+        raise InputError(f"{what} '{path}': holds a {type(raw).__name__}, a mapping of keys was expected")
+    return raw
+
 
 #: shipped inputs (profiles, vehicle and wheelset data), found relative to the repository (editable install)
 RESOURCES = Path(__file__).resolve().parents[2] / "resources"

@@ -3,6 +3,7 @@ with the design variables, the objectives, their feasibility flags and the statu
 
 from __future__ import annotations
 
+import numpy as np
 import pandas as pd
 
 from wpfts.errors import InputError
@@ -52,6 +53,8 @@ def objective_table(profiles: pd.DataFrame, parts: dict[str, pd.DataFrame]) -> p
     safety = t["safety_ok"].fillna(False).astype(bool) if "safety_ok" in t.columns else True
     t.insert(4, "feasible", t["en15313_ok"].astype(bool) & safety)
     objs = [c for c in OBJECTIVE_ORDER if c in t.columns]
+    # a profile whose run ended early has no objectives: its status says why, never beside a number
+    t.loc[t["status"] != "ok", objs] = np.nan
     rest = [c for c in t.columns if c not in objs and c not in ("sid", "alpha1", "alpha2", "status", "feasible")]
     t = t[["sid", "alpha1", "alpha2", "status", "feasible", *objs, *rest]].sort_values("sid")
     return t.reset_index(drop=True)

@@ -45,8 +45,12 @@ def read_oor(path: str | Path | None = None) -> OOR:
         raise InputError(f"OOR file '{path}': at least 8 finite rows are needed")
     if th[0] < 0 or th[-1] >= 360 or np.any(np.diff(th) <= 0):
         raise InputError(f"OOR file '{path}': theta_deg must increase within 0 <= θ < 360")
-    if np.abs(np.concatenate([right, left])).max() > 5.0:
+    peak = np.abs(np.concatenate([right, left])).max()
+    if peak > 5.0:
         raise InputError(f"OOR file '{path}': |Δr| above 5 mm is not out-of-roundness (values are in mm)")
+    if 0 < peak < 1e-3:
+        raise InputError(f"OOR file '{path}': the largest |Δr| is {peak:.3g} mm, below any measured out-of-"
+                         "roundness; the file looks like it holds metres in millimetre columns")
     dr = np.vstack([right, left]) * 1e-3
     thr = np.radians(th)
     # remove the circumferential mean (periodic trapezoid)

@@ -19,11 +19,11 @@ from pathlib import Path
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
-import yaml
 from scipy.linalg import eigh
 from threadpoolctl import threadpool_limits
 
 from wpfts.errors import InputError
+from wpfts.files import read_yaml
 from wpfts.files import RESOURCES
 from wpfts.flexible.wheelset import _beam_plane
 
@@ -65,7 +65,7 @@ def load_track(path: str | Path | None = None) -> TrackParameters:
         return float(x[0] if isinstance(x, list) else x)
 
     try:
-        raw = yaml.safe_load(path.read_text())
+        raw = read_yaml(path, "track file")
         r, s, p, b = raw["rail"], raw["sleepers"], raw["pad"], raw["ballast"]
         par = TrackParameters(
             E=v(r["E"]), G=v(r["G"]), mass_per_m=v(r["mass_per_m"]), area=v(r["area"]),
@@ -74,7 +74,9 @@ def load_track(path: str | Path | None = None) -> TrackParameters:
             spacing=v(s["spacing"]), sleeper_mass=v(s["half_mass"]),
             pad={pl: (v(p[f"k_{pl}"]), v(p[f"c_{pl}"])) for pl in PLANES},
             ballast={pl: (v(b[f"k_{pl}"]), v(b[f"c_{pl}"])) for pl in PLANES})
-    except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError, IndexError) as e:
+    except InputError:
+        raise
+    except (KeyError, TypeError, ValueError, IndexError) as e:
         raise InputError(f"track file '{path}': cannot be read ({e!r})") from e
     return par.check(f"track file '{path}'")
 

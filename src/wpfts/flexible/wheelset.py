@@ -17,11 +17,11 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import yaml
 from scipy.linalg import eigh
 from threadpoolctl import threadpool_limits
 
 from wpfts.errors import InputError
+from wpfts.files import read_yaml
 from wpfts.files import RESOURCES
 
 DOF = 6  # u, v, th_v, w, th_w, phi
@@ -129,11 +129,13 @@ def load_wheelset(path: str | Path = DEFAULT_FILE, element_length: float = 0.02)
     """The wheelset FE model of a data file (``resources/wheelset/passenger_wheelset.yaml``)."""
     path = Path(path)
     try:
-        raw = yaml.safe_load(path.read_text())
+        raw = read_yaml(path, "wheelset file")
         mat = raw["material"]
         sections = [tuple(float(v) for v in s) for s in raw["axle"]]
         lumped = [(str(b["name"]), float(b["x"]), float(b["mass"]), float(b["polar"]), float(b["diametral"]))
                   for b in raw["lumped"]]
-    except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError) as e:
+    except InputError:
+        raise
+    except (KeyError, TypeError, ValueError) as e:
         raise InputError(f"wheelset file '{path}': cannot be read ({e!r})") from e
     return assemble(sections, lumped, float(mat["E"]), float(mat["nu"]), float(mat["rho"]), element_length)

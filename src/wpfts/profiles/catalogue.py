@@ -6,7 +6,7 @@ from pathlib import Path
 
 from wpfts.errors import InputError
 from wpfts.profiles.formats import READERS, read_profile
-from wpfts.profiles.profile import Profile
+from wpfts.profiles.profile import Profile, check_extent
 from wpfts.profiles.en13715 import parse_family_name, s1002, s1002_family
 
 #: named wheel profiles: name -> function(step_m) -> Profile
@@ -31,6 +31,7 @@ def wheel_profile(spec: str, step: float = 1e-4) -> Profile:
         prof = read_profile(p)
         if prof.kind != "wheel":
             raise InputError(f"profile file '{spec}' holds a {prof.kind} profile, a wheel profile was expected")
+        check_extent(prof, f"profile file '{spec}'")
         if p.suffix.lower() == ".whl":  # a measurement: its uneven points onto the grid every profile uses
             return prof.resampled(step, source=f"{prof.source}, resampled every {step * 1e3:g} mm by a cubic spline")
         return prof

@@ -125,3 +125,20 @@ class Profile:
         z = self.spline(grid)
         z[same] = self.z[i[same]]
         return Profile(grid, z, name or self.name, source or self.source, self.kind)
+
+
+#: the lateral extent (mm) a wheel and a rail profile file is expected to cover: the unit sense check
+EXTENT_MM = {"wheel": (60.0, 200.0), "rail": (20.0, 160.0)}
+
+
+def check_extent(profile: Profile, what: str) -> Profile:
+    """Refuse a profile whose lateral extent is not that of a wheel or rail in mm (e.g. a file in metres)."""
+    lo, hi = EXTENT_MM[profile.kind]
+    span = float(profile.y_mm[-1] - profile.y_mm[0])
+    if not lo <= span <= hi:
+        hint = " — is the file in metres? Profile files are in mm" if span < lo / 100 else ""
+        raise InputError(
+            f"{what}: the {profile.kind} profile spans {span:.4g} mm laterally; a {profile.kind} profile in mm "
+            f"spans {lo:g} to {hi:g} mm{hint}"
+        )
+    return profile

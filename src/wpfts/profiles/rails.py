@@ -28,7 +28,7 @@ import numpy as np
 
 from wpfts.errors import InputError
 from wpfts.profiles.formats import READERS, read_profile
-from wpfts.profiles.profile import Profile
+from wpfts.profiles.profile import Profile, check_extent
 
 FLANK_DEPTH = 30.0  # mm below the crown to which the head side is drawn
 
@@ -135,7 +135,7 @@ def rail_profile(spec: str, step_mm: float = 0.01) -> Rail:
         prof = read_profile(p)
         if prof.kind != "rail":
             prof = Profile(prof.y, prof.z, prof.name, prof.source, kind="rail")
-        return Rail(prof, 0.0)
+        return Rail(check_extent(prof, f"rail file '{spec}'"), 0.0)
     raise InputError(
         f"unknown rail profile '{spec}': not a named rail ({', '.join(RAIL_NAMES)}) nor a rail file (.csv, .prr, .ban)"
     )

@@ -13,9 +13,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from wpfts.errors import InputError
+from wpfts.files import read_yaml
 from wpfts.files import RESOURCES
 
 G_ACC = 9.81
@@ -54,10 +54,7 @@ class VehicleParameters:
 
 def load_vehicle(path: str | Path = DEFAULT_FILE) -> VehicleParameters:
     path = Path(path)
-    try:
-        raw = yaml.safe_load(path.read_text())
-    except (OSError, yaml.YAMLError) as e:
-        raise InputError(f"vehicle parameter file '{path}': cannot be read ({e})") from e
+    raw = read_yaml(path, "vehicle parameter file")
     values, status, source = {}, {}, {}
     for group, names in REQUIRED.items():
         if not isinstance(raw.get(group), dict):
