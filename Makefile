@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 CORES ?= 2
 
-.PHONY: run test test-cluster bench lint report clean-venv clean-numba-cache
+.PHONY: run resume test test-cluster bench lint report clean-venv clean-numba-cache
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -17,6 +17,12 @@ $(STAMP): pyproject.toml
 ## run: the paper's case on the default config (config/config.yaml)
 run: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES)
+
+## resume: continue an interrupted run (README "If a run is interrupted"): unlocks only when no other snakemake
+## runs in this directory, removes the temporary files of killed jobs, then re-runs what is incomplete;
+## ARGS passes more options, e.g. make resume ARGS="--configfile my.yaml"
+resume: $(STAMP)
+	$(BIN)/python -m wpfts.resume --cores $(CORES) $(ARGS)
 
 ## test: the whole test suite (unit, physics, lint/format, a tiny end-to-end pipeline run)
 test: $(STAMP)

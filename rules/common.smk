@@ -1,5 +1,6 @@
 # Parse-time set-up shared by all rules: config validation, the design of experiments, paths.
 # Config reaches jobs only through `params:` (so that Snakemake's rerun triggers see it).
+import sys
 from pathlib import Path
 
 import pandas as pd
@@ -10,6 +11,7 @@ from snakemake.exceptions import WorkflowError
 from wpfts.errors import InputError
 from wpfts.geometry.layout import track_params
 from wpfts.inputs import check_run, check_samples
+from wpfts.resume import remove_stale_parts
 from wpfts.optimise.design import check_bounds, latin_hypercube_design, read_design
 from wpfts.flexible.oor import DEFAULT_FILE as OOR_FILE
 from wpfts.flexible.track import DEFAULT_FILE as FLEXIBLE_TRACK_FILE
@@ -95,6 +97,12 @@ try:
     check_run(config, DESIGN, DATA)
 except InputError as e:
     raise WorkflowError(f"Bad input in the configuration: {e}")
+
+
+if workflow.is_main_process:
+    # temporary files of jobs killed in an earlier run (never results); kept while another run is active here
+    for part in remove_stale_parts(RES):
+        print(f"removed {part}, the temporary file of an interrupted job", file=sys.stderr)
 
 
 def objective_table_for_surrogates(wildcards):

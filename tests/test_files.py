@@ -31,3 +31,37 @@ def test_failed_write_leaves_nothing(tmp_path):
             tmp.write_text("half")
             raise RuntimeError("killed")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_resume_sees_a_running_snakemake(tmp_path):
+    """wpfts.resume finds a Snakemake process working in a directory (and none in another), and leaves the
+    temporary files alone while it runs."""
+    import subprocess
+    import sys
+    import time
+
+    from wpfts.resume import remove_stale_parts, running_snakemake, stale_parts
+
+    work, other = tmp_path / "work", tmp_path / "other"
+    work.mkdir()
+    other.mkdir()
+    fake = tmp_path / "bin" / "snakemake"
+    fake.parent.mkdir()
+    fake.write_text("import time\ntime.sleep(30)\n")
+    part = work / "results" / "run" / ".table.abc123.part.csv"
+    part.parent.mkdir(parents=True)
+    part.write_text("half")
+    p = subprocess.Popen([sys.executable, str(fake), "--cores", "1"], cwd=work)
+    try:
+        for _ in range(50):
+            if running_snakemake(work):
+                break
+            time.sleep(0.1)
+        assert running_snakemake(work) == [p.pid]
+        assert running_snakemake(other) == []
+        assert remove_stale_parts(work / "results", work) == [] and part.exists()
+    finally:
+        p.kill()
+        p.wait()
+    assert stale_parts(work / "results") == [part]
+    assert remove_stale_parts(work / "results", work) == [part] and not part.exists()

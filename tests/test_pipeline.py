@@ -266,11 +266,13 @@ def test_configfile_replaces_the_weight_cases_whole(test_run):
     """A config naming one weight case runs that one, not the seven it would inherit by Snakemake's merge."""
     wd, _ = test_run
     cfg = yaml.safe_load((REPO / "config" / "test.yaml").read_text())
-    cfg["weights"]["cases"] = {"total_wear": {"w": 100}}
+    cfg["weights"]["cases"] = {"wear_only": {"w": 100}}
     f = wd / "one_case.yaml"
     f.write_text(yaml.safe_dump(cfg, sort_keys=False))
     jobs = planned(wd, f)
-    assert jobs.get("recommend") == 1 and "track_run" not in jobs
+    assert jobs.get("recommend") == 1 and "track_run" not in jobs  # the new case alone, not the seven
+    r = smk(wd, "-n", "--configfile", str(f))
+    assert "wear_only.json" in r.stdout + r.stderr and "all_equal.json" not in r.stdout + r.stderr
 
 
 def _planned_after_edit(wd, cfg, path):
@@ -315,6 +317,36 @@ def test_rail_file_edit_reruns_the_geometry(tmp_path, data_dir):
     rail.write_text(rail.read_text() + "! edited\n")  # a comment line: new content, the same rail
     jobs = planned(tmp_path, cfg, *GEOMETRY)
     assert jobs.get("contact_table") == 11 and "profile" not in jobs and "baseline_profile" not in jobs
+
+
+def test_killed_run_resumes(test_run, tmp_path):
+    """kill -9 of the whole pipeline at a random moment, then the documented `make resume` (python -m
+    wpfts.resume): the objective table and the recommendations are byte for byte those of the uninterrupted
+    run (the fixture's)."""
+    import os
+    import random
+    import signal
+    import time
+
+    wd, cfg = test_run
+    delay = random.Random().uniform(20.0, 120.0)
+    mine = tmp_path / "test.yaml"
+    shutil.copy(cfg, mine)
+    where = ["--snakefile", str(REPO / "Snakefile"), "--directory", str(tmp_path)]
+    p = subprocess.Popen([str(BIN / "snakemake"), *where, "--cores", "2", "--configfile", str(mine)], cwd=tmp_path,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    time.sleep(delay)
+    killed = p.poll() is None
+    os.killpg(p.pid, signal.SIGKILL)
+    p.wait()
+    r = subprocess.run([sys.executable, "-m", "wpfts.resume", *where, "--cores", "2", "--configfile", str(mine)],
+                       cwd=tmp_path, capture_output=True, text=True)
+    assert r.returncode == 0, f"killed after {delay:.0f} s (still running: {killed}):\n{r.stdout}\n{r.stderr}"
+    for rel in ("objectives/table.csv", "optimisation/recommendations.csv", "optimisation/verification.csv"):
+        a, b = wd / "results" / "test" / rel, tmp_path / "results" / "test" / rel
+        if a.exists():
+            assert a.read_bytes() == b.read_bytes(), f"{rel} differs after a kill at {delay:.0f} s"
+    assert not list((tmp_path / "results").rglob(".*.part*"))
 
 
 def test_touch_without_change_reruns_nothing(test_run):
