@@ -321,8 +321,8 @@ def test_rail_file_edit_reruns_the_geometry(tmp_path, data_dir):
 
 def test_killed_run_resumes(test_run, tmp_path):
     """kill -9 of the whole pipeline at a random moment, then the documented `make resume` (python -m
-    wpfts.resume): the objective table and the recommendations are byte for byte those of the uninterrupted
-    run (the fixture's)."""
+    wpfts.resume): the objective table and the recommendations equal those of the uninterrupted run (the
+    fixture's) value for value, exactly, but for the jobs' wall times."""
     import os
     import random
     import signal
@@ -345,7 +345,10 @@ def test_killed_run_resumes(test_run, tmp_path):
     for rel in ("objectives/table.csv", "optimisation/recommendations.csv", "optimisation/verification.csv"):
         a, b = wd / "results" / "test" / rel, tmp_path / "results" / "test" / rel
         if a.exists():
-            assert a.read_bytes() == b.read_bytes(), f"{rel} differs after a kill at {delay:.0f} s"
+            ta, tb = (pd.read_csv(f, comment="#") for f in (a, b))
+            wall = [c for c in ta.columns if "wall_time" in c]  # how long a job took: the one column that differs
+            pd.testing.assert_frame_equal(ta.drop(columns=wall), tb.drop(columns=wall), check_exact=True,
+                                          obj=f"{rel} after a kill at {delay:.0f} s")
     assert not list((tmp_path / "results").rglob(".*.part*"))
 
 
