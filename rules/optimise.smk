@@ -98,6 +98,11 @@ rule report:
     input:
         unpack(report_inputs),
         config_copy=f"{RES}/config.yaml",
+        wear=(
+            [f"{RES}/wear/comparison.csv", f"{RES}/wear/comparison.png"]
+            if config["wear"]["profiles"] != "none"
+            else []
+        ),
         table=f"{RES}/objectives/table.parquet",
         verification=f"{RES}/optimisation/verification.parquet",
         pareto=f"{RES}/optimisation/pareto.png",

@@ -159,6 +159,16 @@ def main(snakemake, log):
         if len(v):
             cols = ["rid", "alpha1", "alpha2", *[x for c in objs for x in (f"pred_{c}", c)], "feasible"]
             parts.append(_table(_in_units(v[[c for c in cols if c in v.columns]])))
+    if inp.wear:  # the paper's Case I check: predicted shape stability against simulated long-term wear
+        wt = pd.read_csv(inp.wear[0], comment="#")
+        cols = ["pid", "status", "km", "max_depth_mm", "Sh_mm", "Sd_mm", "qR_mm", "conicity_3mm_new",
+                "conicity_3mm_worn", "CCI_new", "reprofiling_km", "reprofiling_reason"]
+        parts += ["<h2>Long-term wear of the baseline and the recommendations (the paper's Fig. 14)</h2>",
+                  "<p>Each profile worn on the virtual track with its profile updated as it wears (docs/model.md "
+                  "§18; Jendel's dry map, which wears about 15 times faster than the published field rate, so the "
+                  "depths and mileages compare the profiles with each other, not with the field). CCI_new is the "
+                  "shape-stability objective the recommendation was chosen by.</p>",
+                  _img(inp.wear[1]), _table(wt[[c for c in cols if c in wt.columns]])]
     parts += ["<h2>Baseline runs</h2>", *[_img(p) for p in inp.baseline_figures],
               "<h2>Objective table (all profiles)</h2>",
               "<p>In the units of the tables above; the objective table files keep SI units "

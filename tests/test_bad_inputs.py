@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from _testcfg import changed_config
 
 from wpfts.profiles import s1002, write_profile
 
@@ -117,15 +118,8 @@ CASES = {
 
 
 def _config(wd, changes):
-    cfg = yaml.safe_load((REPO / "config" / "test.yaml").read_text())
-    for dotted, value in changes.items():
-        node = cfg
-        *path, last = dotted.split(".")
-        for k in path:
-            node = node[k]
-        node[last] = value
     f = wd / "bad.yaml"
-    f.write_text(yaml.safe_dump(cfg, sort_keys=False))
+    f.write_text(yaml.safe_dump(changed_config(changes), sort_keys=False))
     return f
 
 

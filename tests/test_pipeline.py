@@ -14,6 +14,8 @@ import pandas as pd
 import pytest
 import yaml
 
+from _testcfg import changed_config
+
 from wpfts.profiles import s1002, write_profile
 
 pytestmark = pytest.mark.pipeline
@@ -49,13 +51,7 @@ def planned(workdir, config, *targets):
 
 
 def write_config(workdir, **changes):
-    cfg = yaml.safe_load((REPO / "config" / "test.yaml").read_text())
-    for dotted, value in changes.items():
-        node = cfg
-        *path, last = dotted.split(".")
-        for k in path:
-            node = node[k]
-        node[last] = value
+    cfg = changed_config(changes)
     f = Path(workdir) / f"config_{len(list(Path(workdir).glob('config_*.yaml')))}.yaml"
     f.write_text(yaml.safe_dump(cfg, sort_keys=False))
     return f
@@ -147,6 +143,7 @@ def test_run_outputs(test_run):
     assert hashlib.sha256(cfg_copy.encode()).hexdigest() in html
     # units as in the main table (kN, kJ), never raw SI in the per-case tables
     assert "Q [kN]" in html and "predicted wt [kJ]" in html
+    assert "Long-term wear of the baseline and the recommendations" in html  # the paper's Fig. 14 comparison
     # every recommendation on a design bound is flagged
     b = yaml.safe_load(cfg.read_text())["design"]["bounds"]
     edge = [r.rid for r in ver.itertuples() if any(abs(getattr(r, k) - v) <= 1e-3 * (b[k][1] - b[k][0])

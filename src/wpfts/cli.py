@@ -15,15 +15,15 @@ from wpfts import __version__
 from wpfts.errors import InputError
 from wpfts.files import read_yaml
 
+
 class Progress:
     """A line per stage of long work on stderr, with the elapsed time (stdout keeps the command's result)."""
 
-    def __init__(self, command: str):
+    def __init__(self):
         import time
 
         self._clock = time.perf_counter
         self.t0 = self._clock()
-        self.command = command
         if not _numba_cache_present():
             self("first run from this installation: numba compiles the kernels now (about a minute; cached "
                  "for later runs)")
@@ -308,7 +308,7 @@ def _cmd_simulate(args) -> int:
     out = Path(args.out)
     if out.suffix.lower() not in (".h5", ".hdf5"):
         raise InputError(f"--out '{out}': the run is written as HDF5 (.h5)")
-    progress = Progress("simulate")
+    progress = Progress()
     progress(f"preparing {args.wheel} on {args.rail}: contact tables and the vehicle model")
     cfg, wheel, sim = _configured_run(args)
     progress(f"track run over {sim.available:.0f} m")
@@ -318,6 +318,18 @@ def _cmd_simulate(args) -> int:
     print(f"{wheel.name} on {args.rail}: {res.status} ({res.reason}); {res.t[-1]:.1f} s simulated over "
           f"{res.s[-1] - res.s[0]:.0f} m; wall time {res.wall_time:.1f} s; real-time factor {res.real_time_factor:.1f}")
     return 0 if res.status == "ok" else 1
+
+
+def _overall_status(track_status: str, vrow: dict, rd: dict, obj: dict) -> str:
+    """One profile's status as the objective table states it: the first run that ended early, else ok."""
+    if track_status != "ok":
+        return track_status
+    if vrow.get("vcr_status") in ("derailed", "diverged"):
+        return f"critical-speed run {vrow['vcr_status']}"
+    if rd["rd_status"] != "ok":
+        return f"rigid–flexible run {rd['rd_status']}"
+    missing = [k for k, val in obj.items() if val is None]
+    return f"incomplete: {', '.join(missing)} not computed" if missing else "ok"
 
 
 def _cmd_evaluate(args) -> int:
@@ -337,7 +349,7 @@ def _cmd_evaluate(args) -> int:
     if out.suffix.lower() != ".json":
         raise InputError(f"--out '{out}': the objectives are written as JSON (.json)")
     t0 = time.perf_counter()
-    progress = Progress("evaluate")
+    progress = Progress()
     progress(f"preparing {args.wheel} on {args.rail}: contact tables and the vehicle model")
     cfg, wheel, sim = _configured_run(args)
     progress(f"track run over {sim.available:.0f} m")
@@ -374,13 +386,7 @@ def _cmd_evaluate(args) -> int:
     obj["RD"] = None if rd["RD"] != rd["RD"] else rd["RD"]
     progress(f"RD {rd['rd_status']}; writing {out}")
     extra.update(rd_status=rd["rd_status"], rd_reason=rd["rd_reason"], RD_wheel=rd.get("RD_wheel"))
-    missing = [k for k, val in obj.items() if val is None]
-    if status == "ok" and rd["rd_status"] != "ok":
-        status = f"rigid–flexible run {rd['rd_status']}"
-    if status == "ok" and vrow.get("vcr_status") in ("derailed", "diverged"):
-        status = f"critical-speed run {vrow['vcr_status']}"
-    if status == "ok" and missing:
-        status = f"incomplete: {', '.join(missing)} not computed"
+    status = _overall_status(status, vrow, rd, obj)
     if status != "ok":  # a run that ended early: no objective values beside its status (the workflow's rule)
         obj = {k: None for k in obj}
     doc = {"profile": wheel.name, "rail": args.rail, "objectives": obj, "units": {k: UNITS[k] for k in obj},
