@@ -39,7 +39,7 @@ rule all:
         conicity=f"{RES}/geometry/conicity.csv",
         rail_comparison=f"{RES}/geometry/rail_comparison.csv",
         track=f"{RES}/track/irregularities.h5",
-        track_runs=expand(f"{RES}/runs/{{pid}}.h5", pid=PIDS),
+        track_runs=expand(f"{RES}/runs/{{pid}}.h5", pid=kept_runs(PIDS)),
         objective_table=f"{RES}/objectives/table.parquet",
         report=f"{RES}/report.html",
         wear=[f"{RES}/wear/comparison.csv"] if config["wear"]["profiles"] != "none" else [],

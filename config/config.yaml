@@ -97,6 +97,7 @@ vehicle:
   output_hz: 500.0            # sampling rate of the run's HDF5 output
   contact_damping_kNs_per_m: 50.0   # normal contact damping per wheel at the static load (track damping)
   length_km: null             # null = the whole track
+  keep_runs: baseline         # run files kept: baseline (and the recommendations) | all | none; the others are deleted once processed
 
 track:
   # Table 1 of the paper: one row per curve, then the straight

@@ -215,6 +215,10 @@ properties:
       output_hz: {type: number, minimum: 100, maximum: 10000, default: 500.0}
       contact_damping_kNs_per_m: {type: number, minimum: 0, maximum: 1000, default: 50.0}
       length_km: {type: ["number", "null"], exclusiveMinimum: 0, default: null}
+      keep_runs:
+        enum: [none, baseline, all]
+        default: baseline
+        description: which track runs' HDF5 files stay (baseline = the baseline and the recommendations); the others are temporary
   track:
     type: object
     default: {}

@@ -95,6 +95,7 @@ vehicle:
   output_hz: 500.0            # sampling rate of the run's HDF5 output
   contact_damping_kNs_per_m: 50.0   # normal contact damping per wheel at the static load (track damping)
   length_km: null             # null = the whole track
+  keep_runs: all              # run files kept: all here (the tests read a sample's run); default baseline
 
 track:
   curves:

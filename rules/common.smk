@@ -1,5 +1,6 @@
 # Parse-time set-up shared by all rules: config validation, the design of experiments, paths.
 # Config reaches jobs only through `params:` (so that Snakemake's rerun triggers see it).
+import re
 import sys
 from pathlib import Path
 
@@ -113,6 +114,25 @@ def objective_table_for_surrogates(wildcards):
     except InputError as e:
         raise WorkflowError(f"Bad input in the configuration: {e}")
     return f"{RES}/objectives/table.parquet"
+
+
+# the vehicle keys a track run depends on: all but which run files are kept
+VEHICLE_RUN = {k: v for k, v in config["vehicle"].items() if k != "keep_runs"}
+# which profiles' run files stay (vehicle.keep_runs): the others are temp() and deleted once processed
+NEVER = "(?!x)x"  # a wildcard constraint no profile id matches
+KEPT_RUNS = {
+    "all": r"baseline|s\d+|rec-[A-Za-z0-9_]+-R\d+",
+    "baseline": r"baseline|rec-[A-Za-z0-9_]+-R\d+",
+    "none": NEVER,
+}[config["vehicle"]["keep_runs"]]
+TEMP_RUNS = {"all": NEVER, "baseline": r"s\d+", "none": r"baseline|s\d+|rec-[A-Za-z0-9_]+-R\d+"}[
+    config["vehicle"]["keep_runs"]
+]
+
+
+def kept_runs(pids):
+    """The run files of `pids` that rule all asks for (vehicle.keep_runs)."""
+    return [pid for pid in pids if re.fullmatch(KEPT_RUNS, pid)]
 
 
 def design_value(key):

@@ -14,6 +14,8 @@ rule track_run:
         f"{LOGS}/track_run/{{pid}}.log",
     benchmark:
         f"{BENCH}/track_run/{{pid}}.tsv"
+    wildcard_constraints:
+        pid=KEPT_RUNS,
     threads: 1
     resources:
         mem_mb=2000,
@@ -21,10 +23,19 @@ rule track_run:
         track=TRACK_PARAMS,
         track_cfg=config["track"],
         contact=config["contact"],
-        vehicle=config["vehicle"],
+        vehicle=VEHICLE_RUN,
         geometry=config["geometry"],
     script:
         "../scripts/track_run.py"
+
+
+# the same run for the profiles whose run files are not kept (vehicle.keep_runs): deleted once processed
+use rule track_run as track_run_temp with:
+    output:
+        run=temp(f"{RES}/runs/{{pid}}.h5"),
+        figure=f"{RES}/runs/{{pid}}.png",
+    wildcard_constraints:
+        pid=TEMP_RUNS,
 
 
 rule track_objectives:

@@ -29,7 +29,7 @@ rule wear:
         track=TRACK_PARAMS,
         track_cfg=config["track"],
         contact=config["contact"],
-        vehicle=config["vehicle"],
+        vehicle=VEHICLE_RUN,
         geometry=config["geometry"],
         cci=config["cci"],
         wear=config["wear"],

@@ -316,6 +316,23 @@ def test_rail_file_edit_reruns_the_geometry(tmp_path, data_dir):
     assert jobs.get("contact_table") == 11 and "profile" not in jobs and "baseline_profile" not in jobs
 
 
+def test_run_files_not_kept_change_no_objective(test_run, tmp_path):
+    """vehicle.keep_runs none: every run file is temporary and deleted once processed, and the objective
+    table is the same, value for value, as with every run kept (the fixture's); the default keeps the
+    baseline's (and the recommendations') runs only."""
+    wd, _ = test_run
+    assert planned(tmp_path, write_config(tmp_path, **{"vehicle.keep_runs": "baseline"}), "results/test/objectives/table.csv"
+                   ) == {**planned(tmp_path, write_config(tmp_path), "results/test/objectives/table.csv"),
+                         "track_run": 1, "track_run_temp": 10}
+    cfg = write_config(tmp_path, **{"vehicle.keep_runs": "none"})
+    smk(tmp_path, "--cores", "2", "results/test/objectives/table.csv", "--configfile", str(cfg))
+    runs = tmp_path / "results" / "test" / "runs"
+    assert not list(runs.glob("*.h5")) and len(list(runs.glob("*.png"))) == 11
+    ta, tb = (pd.read_csv(d / "results" / "test" / "objectives" / "table.csv", comment="#") for d in (wd, tmp_path))
+    wall = [c for c in ta.columns if "wall_time" in c]
+    pd.testing.assert_frame_equal(ta.drop(columns=wall), tb.drop(columns=wall), check_exact=True)
+
+
 def test_killed_run_resumes(test_run, tmp_path):
     """kill -9 of the whole pipeline at a random moment, then the documented `make resume` (python -m
     wpfts.resume): the objective table and the recommendations equal those of the uninterrupted run (the
