@@ -49,9 +49,9 @@ report: $(STAMP)
 clean-venv:
 	rm -rf $(VENV)
 
-## clean-numba-cache: numba's on-disk cache checks only each function's own file, so after editing a compiled
-## function that another module's compiled code calls (e.g. contact/table.py under contact/creep.py), stale
-## machine code can survive; this removes every cached kernel (they recompile on the next run)
+## clean-numba-cache: remove every cached kernel (they recompile on the next run). The cache lives in a directory named
+## by a hash of the package's numba sources (src/wpfts/_numba_cache.py: ~/.cache/wpfts/numba/<version>-<hash>), so an
+## edited kernel never meets stale machine code; old directories stay until this target removes them
 clean-numba-cache:
+	rm -rf "$${WPFTS_NUMBA_CACHE:-$${XDG_CACHE_HOME:-$$HOME/.cache}/wpfts/numba}"
 	find src -name '*.nbi' -delete -o -name '*.nbc' -delete
-

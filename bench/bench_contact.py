@@ -7,7 +7,7 @@ import time
 import numpy as np
 
 from wpfts.contact import creep_forces
-from wpfts.contact.creep import MODEL_ID, creep_batch, law_data
+from wpfts.contact.creep import contact_law, creep_batch
 from wpfts.contact.exact import exact_rolling
 
 
@@ -21,9 +21,8 @@ def batch_time(model, n, repeat=7, nx=20, ny=20):
     eta = rng.uniform(-3e-3, 3e-3, n)
     phi = rng.uniform(-0.5, 0.5, n)
     V = np.full(n, 55.0)
-    par = np.array([1.0, 1.0, 0.0, 1.0, 0.0])
     out = np.empty((n, 3))
-    args = (MODEL_ID[model], a, b, N, mu, 82e9, 0.28, xi, eta, phi, V, nx, ny, 0, par, False, law_data(model), out)
+    args = (contact_law(model, 0.3, 82e9, 0.28, (nx, ny)), a, b, N, mu, xi, eta, phi, V, out)
     creep_batch(*args)  # warm-up
     runs = []
     for _ in range(repeat):

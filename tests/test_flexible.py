@@ -124,7 +124,7 @@ def test_track_bad_input():
 
 # ------------------------------------------------------------------------------------------ coupled run
 from wpfts.flexible.coupled import RDSettings, RigidFlexibleRun, circumferential_wear, radial_deviation  # noqa: E402
-from wpfts.flexible import _kernel as FK  # noqa: E402
+from wpfts.dynamics import layout as FK  # noqa: E402
 from wpfts.flexible.oor import OOR, read_oor  # noqa: E402
 
 

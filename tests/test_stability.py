@@ -11,7 +11,7 @@ from wpfts.errors import InputError
 from wpfts.geometry.conicity import harmonic
 from wpfts.geometry.layout import track_geometry
 from wpfts.profiles import wheel_profile
-from wpfts.vehicle import _kernel as K
+from wpfts.dynamics import layout as K
 from wpfts.vehicle.model import single_wheelset, vehicle_model, wheel_rail_table
 from wpfts.vehicle.simulate import RunSettings
 

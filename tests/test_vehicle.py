@@ -11,7 +11,7 @@ from wpfts.geometry.layout import track_geometry
 from wpfts.profiles import wheel_profile
 from wpfts.track.irregularities import synthesise
 from wpfts.track.layout import Segment, TrackLayout, design_layout
-from wpfts.vehicle import _kernel as K
+from wpfts.dynamics import layout as K
 from wpfts.vehicle.model import single_wheelset, vehicle_model, wheel_rail_table
 from wpfts.vehicle.parameters import G_ACC, derived_quantities, load_vehicle
 from wpfts.vehicle.simulate import RunSettings, Simulation, read_run, track_arrays, write_run
@@ -319,10 +319,10 @@ def test_polach_2005_sets_from_config(model, wrt):
     the extension with another creep law are refused, naming the key."""
     track = track_arrays(None, None, 200.0)
     dry = Simulation(model, wrt, track, V200, settings=RunSettings(creep_model="polach", polach_extension="dry"))
-    assert dry.par[K.P_MU] == 0.55 and dry.par[K.P_EXT] == 1.0
+    assert dry.law.mu == 0.55 and dry.law.extended
     user = {"kA": 0.8, "kS": 0.3, "mu0": 0.4, "A": 0.5, "B": 0.3}
     sim = Simulation(model, wrt, track, V200, settings=RunSettings(creep_model="polach", polach_extension=user))
-    assert sim.par[K.P_MU] == 0.4 and list(sim.polach_par) == [0.8, 0.3, 0.4, 0.5, 0.3]
+    assert sim.law.mu == 0.4 and list(sim.law.polach) == [0.8, 0.3, 0.4, 0.5, 0.3]
     for bad, msg in (({**user, "A": 2.0}, "0 < A <= 1"), ({"kA": 1.0}, "exactly the keys"), ("moist", "one of dry, wet")):
         with pytest.raises(InputError, match=msg):
             RunSettings(creep_model="polach", polach_extension=bad).check()

@@ -41,7 +41,7 @@ import numpy as np
 from scipy import fft as sp_fft
 
 from wpfts.errors import InputError
-from wpfts.vehicle import _kernel as K
+from wpfts.dynamics import layout as K
 from wpfts.vehicle.simulate import RunSettings, Simulation, TrackInput
 
 KMH = 1 / 3.6

@@ -17,6 +17,7 @@ Inputs are checked here (positive a, b, N, μ, G; finite creepages); the compile
 
 from __future__ import annotations
 
+from collections import namedtuple
 from dataclasses import dataclass
 
 import numpy as np
@@ -62,34 +63,54 @@ SPIRYAGIN = (0.54, 0.02, 0.64)
 POLACH_2005 = {"dry": (1.00, 0.40, 0.55, 0.40, 0.60), "wet": (0.30, 0.10, 0.30, 0.40, 0.20)}
 
 
+#: a creep law as the compiled loops take it (:func:`contact_law` builds it): model id (MODEL_ID), friction
+#: coefficient μ (μ0 of the Polach 2005 set when extended), shear modulus G (Pa), Poisson's ratio ν, FASTSIM
+#: grid nx × ny and traction bound (BOUNDS), whether Polach's 2005 extension is on and its set (k_A, k_S, μ0,
+#: A, B), and :func:`law_data`'s arrays (Kalker's coefficients, creep-table values and axes)
+ContactLaw = namedtuple("ContactLaw", "model mu G nu nx ny bound extended polach kalker values axes")
+
+
+def contact_law(model: str, mu: float, G: float, nu: float, grid: tuple[int, int] = (20, 20),
+                bound: str = "parabolic", polach=None) -> ContactLaw:
+    """The :class:`ContactLaw` of model ``model`` (a name of CREEP_MODELS); ``polach``: the 2005 set
+    (k_A, k_S, μ0, A, B) or None (its μ0 is then the law's μ)."""
+    extended = polach is not None
+    pol = np.asarray(polach if extended else (1.0, 1.0, 0.0, 1.0, 0.0), dtype=float)
+    kalker, values, axes = law_data(model)
+    return ContactLaw(MODEL_ID[model], float(pol[2] if extended else mu), float(G), float(nu), int(grid[0]),
+                      int(grid[1]), BOUNDS[bound], extended, pol, kalker, values, axes)
+
+
 @njit(cache=True)
-def creep_kernel(model, a, b, N, mu, G, nu, xi, eta, phi, V, nx, ny, bound, polach_par, extended, law):
-    """(Fx, Fy, Mz) of one contact for model id ``model`` (see MODEL_ID); for the compiled vehicle loop.
-    ``law``: :func:`law_data`."""
+def creep_kernel(law, a, b, N, mu, xi, eta, phi, V):
+    """(Fx, Fy, Mz) of one contact under ``law`` (:class:`ContactLaw`) with friction coefficient ``mu``; for
+    the compiled loops."""
+    model, G = law.model, law.G
     if model == 4:
-        return table_kernel(a, b, N, mu, G, xi, eta, phi, law[1], law[2])
-    c = kalker_kernel(a, b, nu, law[0])
+        return table_kernel(a, b, N, mu, G, xi, eta, phi, law.values, law.axes)
+    c = kalker_kernel(a, b, law.nu, law.kalker)
     if model == 0:
         ab = a * b
         r = np.sqrt(ab)
         return (-G * ab * c[0] * xi, -G * ab * (c[1] * eta + r * c[2] * phi),
                 -G * ab * (-r * c[2] * eta + ab * c[3] * phi))
     if model == 3:
-        return polach_kernel(a, b, N, mu, G, c[0], c[1], c[2], c[3], xi, eta, phi, V, polach_par[0],
-                             polach_par[1], polach_par[3], polach_par[4], extended)
+        pp = law.polach
+        return polach_kernel(a, b, N, mu, G, c[0], c[1], c[2], c[3], xi, eta, phi, V, pp[0], pp[1], pp[3], pp[4],
+                             law.extended)
     kred = 1.0
     if model == 2:
         kred = spiryagin_factor(a, b, N, mu, G, c[0], xi, eta, phi, 0.54, 0.02, 0.64)
     dummy = np.empty((1, 1))
-    return fastsim_kernel(a, b, N, mu, G, c[0], c[1], c[2], xi, eta, phi, nx, ny, bound, kred, False,
+    return fastsim_kernel(a, b, N, mu, G, c[0], c[1], c[2], xi, eta, phi, law.nx, law.ny, law.bound, kred, False,
                           dummy, dummy, dummy, dummy, dummy)
 
 
 @njit(cache=True)
-def creep_batch(model, a, b, N, mu, G, nu, xi, eta, phi, V, nx, ny, bound, polach_par, extended, law, out):
+def creep_batch(law, a, b, N, mu, xi, eta, phi, V, out):
+    """:func:`creep_kernel` for arrays of contacts (each its own μ and V) into out[:, 0:3]."""
     for i in range(a.size):
-        out[i, 0], out[i, 1], out[i, 2] = creep_kernel(model, a[i], b[i], N[i], mu[i], G, nu, xi[i], eta[i],
-                                                       phi[i], V[i], nx, ny, bound, polach_par, extended, law)
+        out[i, 0], out[i, 1], out[i, 2] = creep_kernel(law, a[i], b[i], N[i], mu[i], xi[i], eta[i], phi[i], V[i])
 
 
 @dataclass
@@ -159,10 +180,10 @@ def creep_forces(model: str, a, b, N, xi, eta, phi, mu=0.3, G: float = 82e9, nu:
                                _checked("phi", phi, False),
                                _checked("V", 1.0 if V is None else V, False))
     a_, b_, N_, mu_, xi_, eta_, phi_, V_ = (np.ascontiguousarray(x, dtype=float).ravel() for x in arrs)
-    par = np.asarray(POLACH_2005[polach_extension] if extended else (1.0, 1.0, 0.0, 1.0, 0.0), dtype=float)
+    # creep_batch takes each contact's own μ; the law's μ is the first one's
+    law = contact_law(model, float(mu_[0]), G, nu, (nx, ny), bound, POLACH_2005[polach_extension] if extended else None)
     out = np.empty((a_.size, 3))
-    creep_batch(MODEL_ID[model], a_, b_, N_, mu_, float(G), float(nu), xi_, eta_, phi_, V_, int(nx), int(ny),
-                BOUNDS[bound], par, extended, law_data(model), out)
+    creep_batch(law, a_, b_, N_, mu_, xi_, eta_, phi_, V_, out)
     shape = arrs[0].shape
     res = CreepResult(out[:, 0].reshape(shape), out[:, 1].reshape(shape), out[:, 2].reshape(shape))
     if distributions:

@@ -3,7 +3,7 @@
 :class:`RigidFlexibleRun` puts the rigid vehicle of :mod:`wpfts.vehicle` on four flexible wheelsets (their
 normal modes below ``wheelset_f_max_hz``) and two flexible rails (modes below ``track_f_max_hz``), straight
 track without irregularities, the wheels out of round from an OOR file, and integrates it (compiled RK4,
-:mod:`wpfts.flexible._kernel`) over a settling distance and then ``revolutions`` wheel revolutions.
+:mod:`wpfts.flexible.equations`) over a settling distance and then ``revolutions`` wheel revolutions.
 :func:`circumferential_wear` turns the recorded contact into the radial material loss around each wheel
 with the USFD wear function; RD is its largest deviation from its circumferential mean.
 """
@@ -17,28 +17,29 @@ import numpy as np
 
 from wpfts.assess.usfd import STEEL_DENSITY, usfd_wear_rate
 from wpfts.errors import InputError
-from wpfts.flexible import _kernel as FK
+from wpfts.dynamics import layout as K
+from wpfts.dynamics import rk4
+from wpfts.flexible.equations import FlexModel, FlexParts, RailModes, new_scratch
 from wpfts.flexible.oor import OOR
 from wpfts.flexible.track import TrackParameters, track_plane
 from wpfts.flexible.wheelset import DOF, WheelsetFE
-from wpfts.vehicle import _kernel as K
 from wpfts.vehicle.model import VehicleModel, WheelRailTable
 from wpfts.vehicle.simulate import RunSettings, Simulation, track_arrays
 
-STATUS = {K.OK: "ok", K.DERAILED: "derailed", K.DIVERGED: "diverged", K.TOO_SLOW: "stopped"}
+STATUS = K.STATUS
 SIDES = ("right", "left")
 
 
 def wheel_field(rec: np.ndarray, nw: int, j: int) -> np.ndarray:
-    """(n, wheelset, side) per-wheel field j (FK.W_*) of records rec (n, record size)."""
-    o = 3 + 2 * nw
-    return rec[:, o: o + nw * 2 * FK.NW_F].reshape(-1, nw, 2, FK.NW_F)[..., j]
+    """(n, wheelset, side) per-wheel field j (layout.W_*) of records rec (n, record size)."""
+    o = K.flex_record(nw).wheel
+    return rec[:, o: o + nw * 2 * K.NW_F].reshape(-1, nw, 2, K.NW_F)[..., j]
 
 
 def patch_field(rec: np.ndarray, nw: int, j: int) -> np.ndarray:
-    """(n, wheelset, side, slot) per-patch field j (FK.R_*) of records rec (n, record size)."""
-    o = 3 + 2 * nw + nw * 2 * FK.NW_F
-    return rec[:, o: o + nw * 4 * FK.NR_F].reshape(-1, nw, 2, 2, FK.NR_F)[..., j]
+    """(n, wheelset, side, slot) per-patch field j (layout.R_*) of records rec (n, record size)."""
+    o = K.flex_record(nw).patch
+    return rec[:, o: o + nw * 4 * K.NR_F].reshape(-1, nw, 2, 2, K.NR_F)[..., j]
 
 
 @dataclass
@@ -123,11 +124,11 @@ class RFResult:
         return self.rec[:, 3: 3 + 2 * self.nw: 2]
 
     def wheel(self, j: int) -> np.ndarray:
-        """(n, wheelset, side) per-wheel field j (FK.W_*)."""
+        """(n, wheelset, side) per-wheel field j (layout.W_*)."""
         return wheel_field(self.rec, self.nw, j)
 
     def patch(self, j: int) -> np.ndarray:
-        """(n, wheelset, side, slot) per-patch field j (FK.R_*)."""
+        """(n, wheelset, side, slot) per-patch field j (layout.R_*)."""
         return patch_field(self.rec, self.nw, j)
 
 
@@ -140,7 +141,7 @@ class RigidFlexibleRun:
         self.model, self.wrt = model, wrt
         st = RunSettings(**{**settings.__dict__, "dt": rd.dt, "contact_damping": rd.contact_damping,
                             "output_hz": 1.0 / (rd.dt * rd.record_every)})
-        xw = model.bodies[model.ws, 4]
+        xw = model.bodies[model.ws, K.B_X]
         self.r0 = float(wrt.r_ref)
         self.distance = rd.settle_m + rd.revolutions * 2 * np.pi * self.r0 * 1.01 + 0.2
         span = float(xw.max() - xw.min())
@@ -149,7 +150,7 @@ class RigidFlexibleRun:
         self.sim = Simulation(model, wrt, track_arrays(None, None, length=L + 2.0), rd.speed, settings=st,
                               s_start=s_start)
         # the wheelsets' rotation is this model's own state (β, with the OOR angle): their pitch slot stays fixed
-        self.sim.bodies[model.ws, 7] = K.PITCH_FIXED
+        self.sim.bodies[model.ws, K.B_PITCH] = K.PITCH_FIXED
         # wheelset modes and where the contacts and the primary suspension act on them
         f, Vm = wheelset.modes(rd.wheelset_f_max)
         if f.size == 0:
@@ -182,27 +183,23 @@ class RigidFlexibleRun:
         self.oor = np.ascontiguousarray(np.broadcast_to(oor.resampled(rd.bins), (model.nw, 2, rd.bins)))
         self.oor_source = oor.source
         self.wyn = np.array([wheelset.x[n] for n in wn])  # lateral positions of the wheel nodes (+ right)
-        self._margs = (self.wsh, self.wyn, self.wom, rd.wheelset_damping, self.esh, self.elws, tv.shapes, 2 * np.pi * tv.f,
-                       np.ascontiguousarray(tv.C), tl.shapes, 2 * np.pi * tl.f, np.ascontiguousarray(tl.C), tv.h,
-                       self.oor, rd.oor_ramp_m)
-        nb, nw, nm = model.nb, model.nw, f.size
-        self.n_state = FK.state_size(nb, nw, nm, tv.n, tl.n)
+        sa = self.sim.arrays
+        flex = FlexParts(self.wsh, self.wyn, self.wom, rd.wheelset_damping, self.esh, self.elws,
+                         RailModes(tv.shapes, 2 * np.pi * tv.f, np.ascontiguousarray(tv.C)),
+                         RailModes(tl.shapes, 2 * np.pi * tl.f, np.ascontiguousarray(tl.C)), tv.h, self.oor,
+                         rd.oor_ramp_m)
+        self.arrays = FlexModel(sa.vehicle, sa.track, sa.contact, sa.law, sa.par, flex)
+        self.scratch = new_scratch(self.arrays)
+        self.layout = K.flex_state(model.nb, model.nw, f.size, tv.n, tl.n)
+        self.n_state = self.layout.size
         self.state = np.zeros(self.n_state)
-        self._offsets = dict(sp=2 * nb * K.NQ, w=2 * nb * K.NQ + 2 * nw, tv=2 * nb * K.NQ + 2 * nw + 2 * nw * nm)
-        self._offsets["tl"] = self._offsets["tv"] + 4 * tv.n
         self.t = 0.0
         self._static()
 
-    def args(self):
-        s = self.sim
-        m = s.model
-        return (s.bodies, m.ws, m.eli, m.elf, m.rof, m.bump, s.track.table, s.track.ds, s.wrt.ctab, s.wrt.y0,
-                s.wrt.dy, s.par, s.polach_par, s.law, self._margs)
-
     def derivative(self, x=None, t=0.0, record=False):
         x = self.state if x is None else x
-        rec = np.zeros(FK.rec_size(self.model.nw) if record else 1)
-        dx, st = FK.derivative(t, x, *self.args(), rec)
+        rec = np.zeros(K.flex_record(self.model.nw).size if record else 1)
+        dx, st = rk4.derivative(t, x, self.arrays, self.scratch, rec)
         return dx, st, rec
 
     def _static(self):
@@ -210,21 +207,21 @@ class RigidFlexibleRun:
         and axlebox forces of the rigid model's static state, and every body sinks with the rails so that the
         wheel loads stay those of the rigid static state: each wheelset as far as its two wheels need for that
         (secant iterations), each bogie and the car body by the mean of the wheelsets below them."""
-        o = self._offsets
+        o = self.layout
         m = self.model
         nw, nm = m.nw, self.wom.size
         tv, tl = self.track_modes["vertical"], self.track_modes["lateral"]
         dx, st, rec0 = self.derivative(record=True)  # the rigid static state (all modal coordinates 0)
         if st != K.OK:
             raise InputError(f"rigid–flexible model: the static state is not in contact ({STATUS[st]})")
-        for start, n, w in ((o["w"], nw * nm, np.tile(self.wom, nw)),
-                            (o["tv"], 2 * tv.n, np.tile(2 * np.pi * tv.f, 2)),
-                            (o["tl"], 2 * tl.n, np.tile(2 * np.pi * tl.f, 2))):
+        for start, n, w in ((o.modes, nw * nm, np.tile(self.wom, nw)),
+                            (o.rail_v, 2 * tv.n, np.tile(2 * np.pi * tv.f, 2)),
+                            (o.rail_l, 2 * tl.n, np.tile(2 * np.pi * tl.f, 2))):
             self.state[start: start + n] = dx[start + n: start + 2 * n] / w**2
         # each wheelset's height such that its two wheels carry the rigid static loads again (secant
         # iterations; the rails' deflection and the axle's static bending and camber change the penetration)
         N0 = self._wheel_loads(rec0).sum(axis=1)
-        wr = wheel_field(self.derivative(record=True)[2][None], nw, FK.W_WR)[0].mean(axis=1)
+        wr = wheel_field(self.derivative(record=True)[2][None], nw, K.W_WR)[0].mean(axis=1)
         zk = np.zeros(nw)
         for k, b in enumerate(m.ws):
             iz = b * K.NQ + 1
@@ -249,20 +246,21 @@ class RigidFlexibleRun:
 
     def _wheel_loads(self, rec) -> np.ndarray:
         """(wheelset, side) normal load of one record (both patches)."""
-        return patch_field(rec[None], self.model.nw, FK.R_N)[0].sum(axis=2)
+        return patch_field(rec[None], self.model.nw, K.R_N)[0].sum(axis=2)
 
     def run(self, chunk_s: float = 0.05, log=None) -> RFResult:
         rd = self.rd
         T = self.distance / rd.speed
         n_total = int(np.ceil(T / rd.dt))
-        nrec = FK.rec_size(self.model.nw)
+        nrec = K.flex_record(self.model.nw).size
         rec = np.zeros((n_total // rd.record_every + 2, nrec))
         chunk = max(rd.record_every, int(round(chunk_s / rd.dt)) // rd.record_every * rd.record_every)
         done, j, status = 0, 0, K.OK
         t0 = time.perf_counter()
         while done < n_total:
             n = min(chunk, n_total - done)
-            status, steps, made = FK.integrate(self.state, self.t, n, rd.dt, rd.record_every, rec[j:], *self.args())
+            status, steps, made = rk4.integrate(self.state, self.t, n, rd.dt, rd.record_every, rec[j:], self.arrays,
+                                                self.scratch)
             j += made
             done += steps
             self.t += steps * rd.dt
@@ -299,7 +297,7 @@ def circumferential_wear(res: RFResult) -> dict:
         raise InputError(f"rigid–flexible run ended early ({res.reason}): no wear can be computed")
     theta = s_rel[:, None] / res.r0 + res.beta  # (n, nw)
     dt = np.diff(res.t)
-    N, a, b, tg = (res.patch(j) for j in (FK.R_N, FK.R_A, FK.R_B, FK.R_TG))
+    N, a, b, tg = (res.patch(j) for j in (K.R_N, K.R_A, K.R_B, K.R_TG))
     A = np.pi * a * b  # m²
     with np.errstate(invalid="ignore", divide="ignore"):
         tga = np.where(A > 0, tg / (A * 1e6), 0.0)

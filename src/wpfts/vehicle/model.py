@@ -1,4 +1,4 @@
-"""The rigid vehicle as arrays for the compiled equations of motion (:mod:`wpfts.vehicle._kernel`).
+"""The rigid vehicle as arrays for the compiled equations of motion (:mod:`wpfts.vehicle.equations`).
 
 * :func:`vehicle_model` — the Manchester benchmark vehicle from its parameter file: car body, two bogies,
   four wheelsets; primary and secondary springs and dampers in three directions per axlebox and bogie side,
@@ -29,7 +29,7 @@ from wpfts.errors import InputError
 from wpfts.geometry import _kernels as GK
 from wpfts.geometry.contact import COARSE, STATION, _Stations
 from wpfts.geometry.layout import TrackGeometry
-from wpfts.vehicle import _kernel as K
+from wpfts.dynamics import layout as K
 from wpfts.vehicle.parameters import G_ACC, VehicleParameters, load_vehicle
 
 #: smallest lateral relative curvature B (1/m) given to Hertz: conformal (flange-root) contacts are clamped
@@ -38,7 +38,7 @@ B_MIN = 0.5
 
 @dataclass
 class VehicleModel:
-    """Bodies, suspension elements and output points of a rigid vehicle (see :mod:`wpfts.vehicle._kernel`)."""
+    """Bodies, suspension elements and output points of a rigid vehicle (see :mod:`wpfts.vehicle.equations`)."""
 
     names: list[str]
     bodies: np.ndarray
@@ -121,7 +121,7 @@ def single_wheelset(mass: float = 1813.0, inertia=(1120.0, 112.0, 1120.0), load_
 # ------------------------------------------------------------------------ wheel–rail look-up table
 @dataclass
 class WheelRailTable:
-    """Elastic-contact look-up table (see :mod:`wpfts.vehicle._kernel`): ``ctab[ny, side, slot, NCT]`` on
+    """Elastic-contact look-up table (see :mod:`wpfts.vehicle.equations`): ``ctab[ny, side, slot, NCT]`` on
     the uniform lateral grid ``y`` (wheelset relative to the rails)."""
 
     y: np.ndarray

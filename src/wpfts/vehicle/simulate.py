@@ -16,24 +16,28 @@ import h5py
 import numpy as np
 from scipy.interpolate import CubicSpline
 
-from wpfts.contact.creep import BOUNDS, MODEL_ID, POLACH_2005, check_table_nu, law_data
+from wpfts.contact.creep import BOUNDS, MODEL_ID, POLACH_2005, check_table_nu, contact_law
 from wpfts.contact.kalker import kalker_coefficients
 from wpfts.errors import InputError
 from wpfts.files import H5_LOCKING, atomic_path
 from wpfts.track.irregularities import B_HALF, Irregularities
 from wpfts.track.layout import TrackLayout
-from wpfts.vehicle import _kernel as K
+from wpfts.dynamics import layout as K
+from wpfts.dynamics import rk4
+from wpfts.dynamics.arrays import ContactTable, TrackTable, VehicleArrays
+from wpfts.dynamics.bodies import work_size
+from wpfts.vehicle.equations import RigidModel
 from wpfts.vehicle.model import VehicleModel, WheelRailTable, static_penetration
 from wpfts.vehicle.parameters import G_ACC
 
 CONTACT_FIELDS = ("N", "Fx", "Fy", "Mz", "xi", "eta", "spin", "s_wheel", "a", "b", "Tgamma", "Q", "Y")
 CONTACT_UNITS = ("N", "N", "N", "N m", "1", "1", "1/m", "m", "m", "m", "N", "N", "N")
-STATUS = {K.OK: "ok", K.DERAILED: "derailed", K.DIVERGED: "diverged", K.TOO_SLOW: "stopped"}
+STATUS = K.STATUS
 
 
 @dataclass(frozen=True)
 class TrackInput:
-    """The track table of the compiled model (see :mod:`wpfts.vehicle._kernel`) and its length."""
+    """The track table of the compiled model (see :class:`wpfts.dynamics.arrays.TrackTable`) and its length."""
 
     table: np.ndarray
     ds: float
@@ -171,21 +175,24 @@ class RunResult:
     def V(self):
         return self.rec[:, 2]
 
-    def _block(self, k):
-        n = self.nb * K.NQ
-        return self.rec[:, 3 + k * n: 3 + (k + 1) * n].reshape(-1, self.nb, K.NQ)
+    @property
+    def layout(self) -> K.RigidRecord:
+        return K.rigid_record(self.nb, self.nw, self.nf)
+
+    def _block(self, o):
+        return self.rec[:, o: o + self.nb * K.NQ].reshape(-1, self.nb, K.NQ)
 
     @property
     def q(self):
-        return self._block(0)
+        return self._block(self.layout.q)
 
     @property
     def qd(self):
-        return self._block(1)
+        return self._block(self.layout.qd)
 
     @property
     def qdd(self):
-        return self._block(2)
+        return self._block(self.layout.qdd)
 
     @property
     def omega(self):
@@ -195,20 +202,20 @@ class RunResult:
 
     @property
     def y_rel(self):
-        o = 3 + 3 * self.nb * K.NQ
+        o = self.layout.y_rel
         return self.rec[:, o:o + self.nw]
 
     def contact(self, name: str) -> np.ndarray:
         """(n, wheelset, side [right, left], patch slot) array of contact field ``name``."""
         j = CONTACT_FIELDS.index(name)
-        o = 3 + 3 * self.nb * K.NQ + self.nw
+        o = self.layout.contact
         c = self.rec[:, o:o + self.nw * 4 * K.NF].reshape(-1, self.nw, 2, 2, K.NF)
         return c[..., j]
 
     @property
     def floor_acc(self):
         """(n, position, [longitudinal, lateral, vertical]) floor accelerations, m/s²."""
-        o = 3 + 3 * self.nb * K.NQ + self.nw + self.nw * 4 * K.NF
+        o = self.layout.floor
         return self.rec[:, o:o + 3 * self.nf].reshape(-1, self.nf, 3)
 
     @property
@@ -229,25 +236,24 @@ class RunResult:
         return float(self.t[-1] - self.t[0]) / self.wall_time if self.wall_time > 0 and self.t.size else 0.0
 
 
-def _pars(settings: RunSettings, V0, acc, s0, alpha, y_max):
+def _pars(V0, acc, s0, v_min, y_max):
+    """The run parameters ``par[NPAR]`` of the compiled model."""
     par = np.zeros(K.NPAR)
     par[K.P_G] = G_ACC
     par[K.P_V0] = V0
     par[K.P_ACC] = acc
     par[K.P_S0] = s0
-    par[K.P_MU] = settings.mu
-    par[K.P_GMOD] = settings.G
-    par[K.P_NU] = settings.nu
-    par[K.P_MODEL] = MODEL_ID[settings.creep_model]
-    par[K.P_NX], par[K.P_NY] = settings.fastsim_grid
-    par[K.P_BOUND] = BOUNDS[settings.traction_bound]
-    par[K.P_EXT] = 1.0 if settings.polach_extension else 0.0  # the set itself: Simulation.polach_par
-    if settings.polach_extension:  # the 2005 law's friction at zero slip velocity is the set's own μ0
-        par[K.P_MU] = polach_set(settings.polach_extension)[2]
-    par[K.P_HC_ALPHA] = alpha
-    par[K.P_VMIN] = settings.v_min
+    par[K.P_VMIN] = v_min
     par[K.P_YMAX] = y_max
     return par
+
+
+def run_law(settings: RunSettings):
+    """The compiled creep law of ``settings`` (with Polach's 2005 extension, its own μ0 at zero slip
+    velocity replaces μ)."""
+    ext = settings.polach_extension
+    return contact_law(settings.creep_model, settings.mu, settings.G, settings.nu, settings.fastsim_grid,
+                       settings.traction_bound, polach_set(ext) if ext else None)
 
 
 def creep_rate_coefficient(model: VehicleModel, wrt: WheelRailTable, settings: RunSettings) -> float:
@@ -268,9 +274,9 @@ def creep_rate_coefficient(model: VehicleModel, wrt: WheelRailTable, settings: R
         c11, c22, _, _ = kalker_coefficients(a, b, settings.nu)
         k11, k22 = settings.G * a * b * c11, settings.G * a * b * c22
         for w in model.ws:
-            m, Iy, Iz = model.bodies[w, 0], model.bodies[w, 2], model.bodies[w, 3]
+            m, Iy, Iz = model.bodies[w, K.B_MASS], model.bodies[w, K.B_IY], model.bodies[w, K.B_IZ]
             C = max(C, 2 * k22 / m, 2 * k11 * c[K.CT_ARM] ** 2 / Iz)
-            if model.bodies[w, 7] == K.PITCH_ROTOR:  # the rotation about the axle: 2·k11·r² / Iy
+            if model.bodies[w, K.B_PITCH] == K.PITCH_ROTOR:  # the rotation about the axle: 2·k11·r² / Iy
                 C = max(C, 2 * k11 * c[K.CT_R] ** 2 / Iy)
     return float(C)
 
@@ -286,10 +292,10 @@ class Simulation:
             raise InputError(f"vehicle speed {speed!r} m/s must be > {self.settings.v_min} m/s")
         self.model, self.wrt, self.track = model, wrt, track
         self.bodies = model.bodies.copy()
-        self.bodies[model.ws, 8] = wrt.r_ref
+        self.bodies[model.ws, K.B_R0] = wrt.r_ref
         self.dz0 = static_penetration(wrt, model.wheel_load)
-        self.bodies[model.ws, 9] = self.dz0
-        x = model.bodies[:, 4]
+        self.bodies[model.ws, K.B_APPROACH] = self.dz0
+        x = model.bodies[:, K.B_X]
         self.s_start = float(-x.min() + 1.0) if s_start is None else float(s_start)
         self.available = track.length - 1.0 - x.max() - self.s_start
         if self.available <= 0:
@@ -297,9 +303,13 @@ class Simulation:
         alpha = self.settings.contact_damping / model.wheel_load
         # derailment bound: the configured one, inside the table's lateral range
         self.y_max = min(self.settings.y_max, abs(wrt.y[0]) - wrt.dy, wrt.y[-1] - wrt.dy)
-        self.par = _pars(self.settings, speed, accel, self.s_start, alpha, self.y_max)
-        self.polach_par = np.array(polach_set(self.settings.polach_extension or "dry"), float)
-        self.law = law_data(self.settings.creep_model)
+        self.par = _pars(speed, accel, self.s_start, self.settings.v_min, self.y_max)
+        self.law = run_law(self.settings)
+        self.arrays = RigidModel(VehicleArrays(self.bodies, model.ws, model.eli, model.elf, model.rof, model.bump,
+                                               model.floor),
+                                 TrackTable(track.table, track.ds), ContactTable(wrt.ctab, wrt.y0, wrt.dy, alpha),
+                                 self.law, self.par)
+        self.work = np.empty(work_size(model.nb))
         self.creep_rate = creep_rate_coefficient(model, wrt, self.settings)
         self.state = np.zeros(2 * model.nb * K.NQ)
         self.compile_s = 0.0  # wall time of the last run's kernel warm-up (compilation or cache load)
@@ -314,7 +324,7 @@ class Simulation:
         iz = nbq + self.model.ws[0] * K.NQ + 1
 
         def zacc(dz):
-            self.bodies[self.model.ws, 9] = dz
+            self.bodies[self.model.ws, K.B_APPROACH] = dz
             return self.derivative(np.zeros_like(self.state), 0.0)[0][iz]
 
         x0, x1 = self.dz0, self.dz0 * 1.001
@@ -325,17 +335,16 @@ class Simulation:
             x0, x1, f0 = x1, x1 - f1 * (x1 - x0) / (f1 - f0), f1
             f1 = zacc(x1)
         self.dz0 = x1
-        self.bodies[self.model.ws, 9] = x1
+        self.bodies[self.model.ws, K.B_APPROACH] = x1
 
-    def args(self):
-        m = self.model
-        return (self.bodies, m.ws, m.eli, m.elf, m.rof, m.bump, self.track.table, self.track.ds, self.wrt.ctab,
-                self.wrt.y0, self.wrt.dy, self.par, self.polach_par, self.law, m.floor)
+    @property
+    def record_size(self) -> int:
+        return K.rigid_record(self.model.nb, self.model.nw, self.model.floor.shape[0]).size
 
     def derivative(self, x=None, t=None, record: bool = False):
         x = self.state if x is None else np.asarray(x, float)
-        rec = np.zeros(K.rec_size(self.model.nb, self.model.nw, self.model.floor.shape[0]) if record else 1)
-        dx, st = K.derivative(self.t if t is None else t, x, *self.args(), rec)
+        rec = np.zeros(self.record_size if record else 1)
+        dx, st = rk4.derivative(self.t if t is None else t, x, self.arrays, self.work, rec)
         return (dx, st, rec) if record else (dx, st)
 
     def rebase(self, speed: float, accel: float = 0.0) -> None:
@@ -388,7 +397,7 @@ class Simulation:
                                  self.par[K.P_V0] + self.par[K.P_ACC] * self.t), st_.v_min))
         rec_every = self.rec_every
         n_total = int(np.floor(T / st_.dt))
-        nrec = K.rec_size(self.model.nb, self.model.nw, self.model.floor.shape[0])
+        nrec = self.record_size
         rec = np.zeros((n_total // rec_every + 2, nrec))
         chunk = max(rec_every, int(round(chunk_s / st_.dt)) // rec_every * rec_every)
         done, j, status, reason = 0, 0, K.OK, "completed"
@@ -396,7 +405,8 @@ class Simulation:
         t0 = time.perf_counter()
         while done < n_total:
             n = min(chunk, n_total - done)
-            status, steps, made = K.integrate(self.state, self.t, n, st_.dt, rec_every, rec[j:], *self.args())
+            status, steps, made = rk4.integrate(self.state, self.t, n, st_.dt, rec_every, rec[j:], self.arrays,
+                                                self.work)
             j += made
             done += steps
             self.t += steps * st_.dt
@@ -411,7 +421,8 @@ class Simulation:
                 log(self.t, self.s_start + self.par[K.P_V0] * self.t + 0.5 * self.par[K.P_ACC] * self.t**2)
         wall = time.perf_counter() - t0
         if status == K.DERAILED:
-            yr = rec[max(j - 1, 0), 3 + 3 * self.model.nb * K.NQ: 3 + 3 * self.model.nb * K.NQ + self.model.nw]
+            o = K.rigid_record(self.model.nb, self.model.nw, self.model.floor.shape[0]).y_rel
+            yr = rec[max(j - 1, 0), o: o + self.model.nw]
             reason = (f"derailed at t = {self.t:.3f} s: a wheelset's lateral displacement relative to the rails "
                       f"left the contact table (|y| > {self.y_max * 1e3:.1f} mm; last recorded "
                       f"{np.round(yr * 1e3, 2).tolist()} mm)")
@@ -423,12 +434,10 @@ class Simulation:
 
     def _warm_up(self, rec) -> float:
         """Compile the integrator (or load it from numba's cache) before the clock starts: a call of zero
-        steps. Returns its wall time, s (0 when this process has it already), so that the run's wall time
-        and real-time factor are the integration's alone."""
-        if K.integrate.signatures:
-            return 0.0
+        steps. Returns its wall time, s (microseconds when this process has it already), so that the run's wall
+        time and real-time factor are the integration's alone."""
         t0 = time.perf_counter()
-        K.integrate(self.state.copy(), self.t, 0, self.settings.dt, self.rec_every, rec, *self.args())
+        rk4.integrate(self.state.copy(), self.t, 0, self.settings.dt, self.rec_every, rec, self.arrays, self.work)
         return time.perf_counter() - t0
 
     def _result(self, rec, wall, status, reason):
@@ -438,7 +447,7 @@ class Simulation:
                     speed0=float(self.par[K.P_V0]), accel=float(self.par[K.P_ACC]), s_start=self.s_start,
                     static_approach=self.dz0, wheel_load=m.wheel_load, r_ref=self.wrt.r_ref,
                     track=self.track.description, contact_damping=self.settings.contact_damping,
-                    body_x=m.bodies[:, 4].tolist(), wheelset_bodies=m.ws.tolist(),
+                    body_x=m.bodies[:, K.B_X].tolist(), wheelset_bodies=m.ws.tolist(),
                     compile_s=self.compile_s, **{
                         f"table_{k}": str(v) for k, v in self.wrt.meta.items()})
         return RunResult(rec, m.nb, m.nw, m.floor.shape[0], m.names, m.floor_names, status, reason, wall, meta)
