@@ -11,6 +11,7 @@ from wpfts.geometry.conicity import CURVE_AMPLITUDES, METHODS, nominal_conicity,
 from wpfts.geometry.contact import read_table_h5
 from wpfts.geometry.layout import track_geometry
 from wpfts.profiles import read_profile
+from wpfts.profiles.en13715 import TREAD_FLANGE_BOUNDARY_M
 from wpfts.report.cci import plot_cci
 from wpfts.report.geometry import plot_conicity, plot_contact_lines
 from wpfts.tables import write_csv_table, write_parquet
@@ -29,6 +30,7 @@ def main(snakemake, log):
         curves[pid] = (amp, vals["annex_b"])
         sid = -1 if pid == "baseline" else int(pid[1:])
         has_two = np.isfinite(t["gap2_right"]) & (t["gap2_right"] < 1e-4)
+        flange = t["s_right"] < TREAD_FLANGE_BOUNDARY_M
         rows.append({
             "pid": pid, "sid": sid,
             "alpha1": design.at[sid, "alpha1"] if sid >= 0 else np.nan,
@@ -36,7 +38,7 @@ def main(snakemake, log):
             "conicity_3mm": nominal_conicity(t.y, t["dr"]),
             "nonlinearity_per_mm": nonlinearity_parameter(t.y, t["dr"]) * 1e-3,
             "dr_3mm_mm": float(np.interp(3e-3, t.y, t["dr"]) * 1e3),
-            "flange_contact_y_mm": float(t.y[t["s_right"] < -0.026].min() * 1e3) if (t["s_right"] < -0.026).any() else np.nan,
+            "flange_contact_y_mm": float(t.y[flange].min() * 1e3) if flange.any() else np.nan,
             "near_two_point_positions": int(has_two.sum()),
             "CCI_gauss_per_mm": gaussian_cci(t.y * 1e3, t["s_right"] * 1e3, cci["sigma_mm"], cci["window_mm"]),
             "y_b_mm": tread_boundary_displacement(t.y * 1e3, t["s_right"] * 1e3),
@@ -45,10 +47,11 @@ def main(snakemake, log):
     tr = snakemake.params.track
     header = (f"EN 15302 equivalent conicity (Annex B) at 3 mm and nonlinearity parameter; rail {tr['rail']} "
               f"{tr['cant']}, gauge {tr['gauge_mm']} mm at {tr['gauge_depth_mm']} mm, flange-back {tr['flange_back_mm']} mm\n"
-              "flange_contact_y_mm: smallest y > 0 with the right wheel's contact at y_wheel < -26 mm; "
+              f"flange_contact_y_mm: smallest y > 0 with the right wheel's contact at y_wheel < "
+              f"{TREAD_FLANGE_BOUNDARY_M * 1e3:g} mm; "
               "near_two_point_positions: table rows with a secondary gap under 0.1 mm\n"
               f"CCI_gauss_per_mm: Polach's contact concentration index (paper Eq. 14), Gaussian sigma {cci['sigma_mm']} mm; "
-              "y_b_mm: displacement at which the right wheel's contact reaches -26 mm")
+              f"y_b_mm: displacement at which the right wheel's contact reaches {TREAD_FLANGE_BOUNDARY_M * 1e3:g} mm")
     write_csv_table(table, snakemake.output.table, header=header)
     write_parquet(pd.concat(long, ignore_index=True), snakemake.output.curves,
                   {"amplitude_mm": "mm", "annex_b": "1", "harmonic": "1", "regression": "1"})

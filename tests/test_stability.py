@@ -12,7 +12,8 @@ from wpfts.geometry.conicity import harmonic
 from wpfts.geometry.layout import track_geometry
 from wpfts.profiles import wheel_profile
 from wpfts.dynamics import layout as K
-from wpfts.vehicle.model import single_wheelset, vehicle_model, wheel_rail_table
+from wpfts.vehicle.contact_table import wheel_rail_table
+from wpfts.vehicle.model import single_wheelset, vehicle_model
 from wpfts.vehicle.simulate import RunSettings
 
 

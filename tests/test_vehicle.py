@@ -12,7 +12,8 @@ from wpfts.profiles import wheel_profile
 from wpfts.track.irregularities import synthesise
 from wpfts.track.layout import Segment, TrackLayout, design_layout
 from wpfts.dynamics import layout as K
-from wpfts.vehicle.model import single_wheelset, vehicle_model, wheel_rail_table
+from wpfts.vehicle.contact_table import wheel_rail_table
+from wpfts.vehicle.model import single_wheelset, vehicle_model
 from wpfts.vehicle.parameters import G_ACC, derived_quantities, load_vehicle
 from wpfts.vehicle.simulate import RunSettings, Simulation, read_run, track_arrays, write_run
 

@@ -23,7 +23,8 @@ from wpfts.flexible.equations import FlexModel, FlexParts, RailModes, new_scratc
 from wpfts.flexible.oor import OOR
 from wpfts.flexible.track import TrackParameters, track_plane
 from wpfts.flexible.wheelset import DOF, WheelsetFE
-from wpfts.vehicle.model import VehicleModel, WheelRailTable
+from wpfts.vehicle.contact_table import WheelRailTable
+from wpfts.vehicle.model import VehicleModel
 from wpfts.vehicle.simulate import RunSettings, Simulation, track_arrays
 
 STATUS = K.STATUS

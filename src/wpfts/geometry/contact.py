@@ -26,6 +26,7 @@ import numpy as np
 from wpfts.errors import InputError
 from wpfts.files import H5_LOCKING, atomic_path
 from wpfts.geometry import _kernels as K
+from wpfts.geometry._kernels import interpenetration_region  # noqa: F401  (the vehicle's contact table uses it)
 from wpfts.geometry.placement import PlacedRail
 from wpfts.profiles.profile import TAPING_LINE_FROM_BACK, Profile
 
@@ -69,14 +70,14 @@ class Wheelset:
 
 
 @dataclass
-class _Stations:
+class Stations:
     s: np.ndarray
     z: np.ndarray
     dz: np.ndarray
     d2z: np.ndarray
 
     @classmethod
-    def of(cls, p: Profile) -> "_Stations":
+    def of(cls, p: Profile) -> "Stations":
         n = int(np.floor((p.y[-1] - p.y[0]) / STATION)) + 1
         s = p.y[0] + STATION * np.arange(n)
         sp = p.spline
@@ -115,7 +116,7 @@ class ContactTable:
         return ["y", *self.data]
 
 
-def _side_outputs(st: _Stations, sigma, b, r0, yw, phi, psi, rail: PlacedRail, f):
+def _side_outputs(st: Stations, sigma, b, r0, yw, phi, psi, rail: PlacedRail, f):
     s, z, dz, d2z = st.at(np.atleast_1d(f))
     X = np.empty(s.size)
     Y = np.empty(s.size)
@@ -168,7 +169,7 @@ def contact_table(wheelset: Wheelset, rail_right: PlacedRail, rail_left: PlacedR
         raise InputError("contact table: lateral displacements must be a finite 1-D array")
     if not np.isfinite(yaw) or abs(yaw) > 0.05:
         raise InputError(f"contact table: yaw {yaw!r} rad outside ±0.05 rad")
-    R, L = _Stations.of(wheelset.right), _Stations.of(wheelset.left)
+    R, L = Stations.of(wheelset.right), Stations.of(wheelset.left)
     b = wheelset.b
     order = np.argsort(np.abs(y), kind="stable")  # from the centre outwards: each roll seeds the next
     phi, ok, gR, fR, gL, fL, g2R, f2R, g2L, f2L = K.table_kernel(

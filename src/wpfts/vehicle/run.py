@@ -9,7 +9,8 @@ from wpfts.geometry.layout import track_geometry
 from wpfts.profiles.profile import Profile
 from wpfts.track.irregularities import Irregularities
 from wpfts.track.layout import design_layout
-from wpfts.vehicle.model import vehicle_model, wheel_rail_table
+from wpfts.vehicle.contact_table import wheel_rail_table
+from wpfts.vehicle.model import vehicle_model
 from wpfts.vehicle.parameters import DEFAULT_FILE, load_vehicle
 from wpfts.vehicle.simulate import RunSettings, Simulation, track_arrays
 

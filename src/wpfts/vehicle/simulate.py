@@ -27,7 +27,8 @@ from wpfts.dynamics import rk4
 from wpfts.dynamics.arrays import ContactTable, TrackTable, VehicleArrays
 from wpfts.dynamics.bodies import work_size
 from wpfts.vehicle.equations import RigidModel
-from wpfts.vehicle.model import VehicleModel, WheelRailTable, static_penetration
+from wpfts.vehicle.contact_table import WheelRailTable, static_penetration
+from wpfts.vehicle.model import VehicleModel
 from wpfts.vehicle.parameters import G_ACC
 
 CONTACT_FIELDS = ("N", "Fx", "Fy", "Mz", "xi", "eta", "spin", "s_wheel", "a", "b", "Tgamma", "Q", "Y")
