@@ -39,9 +39,9 @@ test-cluster: $(STAMP)
 bench: $(STAMP)
 	for b in bench/bench_*.py; do $(BIN)/python $$b || exit 1; done
 
-## lint: Snakemake's linter (all but the per-rule conda lint, see tests/test_pipeline.py) and snakefmt
+## lint: Snakemake's linter (all but the per-rule conda lint, see tests/test_pipeline.py), snakefmt, ruff lint and format
 lint: $(STAMP)
-	$(BIN)/python -m pytest -q tests/test_pipeline.py -k "lint or snakefmt"
+	$(BIN)/python -m pytest -q tests/test_pipeline.py -k "lint or snakefmt or ruff"
 
 report: $(STAMP)
 	$(BIN)/snakemake --cores $(CORES) --report results/snakemake-report.zip

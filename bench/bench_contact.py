@@ -53,7 +53,10 @@ def exact_time(grid, repeat=5):
 
 def main():
     for g, rep in ((40, 7), (100, 3)):
-        print(f"exact theory {g}x{g}, one combined case (xi 1e-3, eta 1e-3, phi 0.5 /m): median {exact_time(g, rep):.3f} s")
+        print(
+            f"exact theory {g}x{g}, one combined case (xi 1e-3, eta 1e-3, phi 0.5 /m): "
+            f"median {exact_time(g, rep):.3f} s"
+        )
     t_tb = batch_time("table", 1000000)
     print(f"exact-theory table, compiled loop: median {t_tb * 1e6:.3f} us per call")
     t_fs = batch_time("fastsim", 20000)
@@ -62,8 +65,10 @@ def main():
     print(f"FASTSIM 20x20, compiled loop: median {t_fs * 1e6:.2f} us per call")
     print(f"Polach with spin, compiled loop: median {t_po * 1e6:.3f} us per call")
     print(f"Kalker linear (coefficient interpolation), compiled loop: median {t_ka * 1e6:.3f} us per call")
-    print(f"Python entry point (input checks + dispatch), FASTSIM: {python_call_time('fastsim') * 1e6:.1f} us, "
-          f"Polach: {python_call_time('polach') * 1e6:.1f} us per call")
+    print(
+        f"Python entry point (input checks + dispatch), FASTSIM: {python_call_time('fastsim') * 1e6:.1f} us, "
+        f"Polach: {python_call_time('polach') * 1e6:.1f} us per call"
+    )
 
 
 if __name__ == "__main__":

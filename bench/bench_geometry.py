@@ -21,8 +21,10 @@ def main(repeat=7):
     t0 = time.perf_counter()
     geo.table(roll=False)
     t_noroll = time.perf_counter() - t0
-    print(f"contact table with roll, 601 positions: median {statistics.median(runs) * 1e3:.0f} ms "
-          f"(min {min(runs) * 1e3:.0f}, max {max(runs) * 1e3:.0f}, {repeat} runs); without roll {t_noroll * 1e3:.0f} ms")
+    print(
+        f"contact table with roll, 601 positions: median {statistics.median(runs) * 1e3:.0f} ms "
+        f"(min {min(runs) * 1e3:.0f}, max {max(runs) * 1e3:.0f}, {repeat} runs); without roll {t_noroll * 1e3:.0f} ms"
+    )
 
 
 if __name__ == "__main__":

@@ -10,7 +10,6 @@ from pathlib import Path
 import yaml
 
 from wpfts.flexible.run import prepare_rd_run, rd_row
-
 from wpfts.geometry.conicity import nominal_conicity
 from wpfts.geometry.contact import lateral_grid
 from wpfts.geometry.layout import track_geometry, track_params
@@ -35,11 +34,13 @@ def main(repeat: int = 3):
         row, rf, w = one(base, cfg, tp)
         walls.append(w)
         runs.append(row["rd_wall_time"])
-    print(f"RD S1002/{tp['rail']}: {row['RD']:.5f} nm (worst {row['RD_wheel']}; mean wear {row['wear_mean_nm']:.4f} "
-          f"nm) over {cfg['rd']['revolutions']} revolutions; {rf.n_state} states ({rf.wom.size} wheelset modes per "
-          f"wheelset, {rf.track_modes['vertical'].n} + {rf.track_modes['lateral'].n} modes per rail); one core: "
-          f"median wall per profile {statistics.median(walls):.2f} s over {repeat} runs (min {min(walls):.2f}, "
-          f"max {max(walls):.2f}; integration alone median {statistics.median(runs):.2f} s)")
+    print(
+        f"RD S1002/{tp['rail']}: {row['RD']:.5f} nm (worst {row['RD_wheel']}; mean wear {row['wear_mean_nm']:.4f} "
+        f"nm) over {cfg['rd']['revolutions']} revolutions; {rf.n_state} states ({rf.wom.size} wheelset modes per "
+        f"wheelset, {rf.track_modes['vertical'].n} + {rf.track_modes['lateral'].n} modes per rail); one core: "
+        f"median wall per profile {statistics.median(walls):.2f} s over {repeat} runs (min {min(walls):.2f}, "
+        f"max {max(walls):.2f}; integration alone median {statistics.median(runs):.2f} s)"
+    )
     t = track_geometry(base, **tp).table(y=lateral_grid(15.0, 0.05), roll=True)
     print(f"S1002 conicity at 3 mm {nominal_conicity(t.y, t['dr']):.4f}")
     for a1, a2 in ((0.95, 0.98), (1.05, 1.02)):
@@ -47,8 +48,10 @@ def main(repeat: int = 3):
         row, _, wall = one(w, cfg, tp)
         t = track_geometry(w, **tp).table(y=lateral_grid(15.0, 0.05), roll=True)
         c = nominal_conicity(t.y, t["dr"])
-        print(f"RSFT α1 = {a1}, α2 = {a2}: RD {row['RD']:.5f} nm (worst {row['RD_wheel']}), mean wear "
-              f"{row['wear_mean_nm']:.4f} nm, conicity at 3 mm {c:.4f}; {wall:.1f} s")
+        print(
+            f"RSFT α1 = {a1}, α2 = {a2}: RD {row['RD']:.5f} nm (worst {row['RD_wheel']}), mean wear "
+            f"{row['wear_mean_nm']:.4f} nm, conicity at 3 mm {c:.4f}; {wall:.1f} s"
+        )
 
 
 if __name__ == "__main__":

@@ -10,8 +10,7 @@ from pathlib import Path
 
 import yaml
 
-from wpfts.assess.stability import (CriticalSpeedSettings, constant_speed_check, critical_speed,
-                                    linear_critical_speed)
+from wpfts.assess.stability import CriticalSpeedSettings, constant_speed_check, critical_speed, linear_critical_speed
 from wpfts.geometry.layout import track_params
 from wpfts.profiles import wheel_profile
 from wpfts.vehicle.run import vehicle_on_rails
@@ -19,30 +18,42 @@ from wpfts.vehicle.run import vehicle_on_rails
 
 def main(repeat: int = 3):
     cfg = yaml.safe_load((Path(__file__).parents[1] / "config" / "config.yaml").read_text())
-    model, wrt, settings = vehicle_on_rails(wheel_profile("S1002", 1e-4), track_params(cfg), cfg["contact"],
-                                            cfg["vehicle"], cfg["geometry"])
+    model, wrt, settings = vehicle_on_rails(
+        wheel_profile("S1002", 1e-4), track_params(cfg), cfg["contact"], cfg["vehicle"], cfg["geometry"]
+    )
     cs = CriticalSpeedSettings.from_config(cfg["critical_speed"])
     critical_speed(model, wrt, CriticalSpeedSettings(v0_kmh=200.0), settings)  # compile / cache load
     walls = []
     for _ in range(repeat):
         r = critical_speed(model, wrt, cs, settings)
         walls.append(r.wall_time)
-    print(f"critical speed S1002/60E2: v_cr {r.bound} {r.vcr_kmh:.2f} km/h ({r.status}), {r.t[-1]:.0f} s simulated; "
-          f"median wall {statistics.median(walls):.2f} s over {repeat} runs (min {min(walls):.2f}, max {max(walls):.2f})")
-    half = critical_speed(model, wrt, CriticalSpeedSettings.from_config({**cfg["critical_speed"],
-                                                                         "accel": cs.accel / 2}), settings)
-    print(f"deceleration halved ({cs.accel / 2} m/s²): v_cr {half.vcr_kmh:.2f} km/h, change "
-          f"{100 * (half.vcr_kmh / r.vcr_kmh - 1):+.2f} % (issue limit 2 %), wall {half.wall_time:.1f} s")
-    print(f"limit cycle near v_cr: {r.mode} mode at {r.frequency_Hz:.2f} Hz, amplitudes (mm) "
-          + ", ".join(f"{k} {v:.2f}" for k, v in r.cycle.get("amplitudes_mm", {}).items()))
+    print(
+        f"critical speed S1002/60E2: v_cr {r.bound} {r.vcr_kmh:.2f} km/h ({r.status}), {r.t[-1]:.0f} s simulated; "
+        f"median wall {statistics.median(walls):.2f} s over {repeat} runs (min {min(walls):.2f}, max {max(walls):.2f})"
+    )
+    half = critical_speed(
+        model, wrt, CriticalSpeedSettings.from_config({**cfg["critical_speed"], "accel": cs.accel / 2}), settings
+    )
+    print(
+        f"deceleration halved ({cs.accel / 2} m/s²): v_cr {half.vcr_kmh:.2f} km/h, change "
+        f"{100 * (half.vcr_kmh / r.vcr_kmh - 1):+.2f} % (issue limit 2 %), wall {half.wall_time:.1f} s"
+    )
+    print(
+        f"limit cycle near v_cr: {r.mode} mode at {r.frequency_Hz:.2f} Hz, amplitudes (mm) "
+        + ", ".join(f"{k} {v:.2f}" for k, v in r.cycle.get("amplitudes_mm", {}).items())
+    )
     checks = constant_speed_check(model, wrt, r.vcr_kmh + 5.0, (r.vcr_kmh + 5.0, r.vcr_kmh - 5.0), 30.0, cs, settings)
     for dv, c in zip((5.0, -5.0), checks):
-        print(f"constant {r.vcr_kmh + dv:.1f} km/h for 30 s from the hunting state at {r.vcr_kmh + 5:.1f} km/h: "
-              f"envelope {c['envelope_start'] * 1e3:.3f} mm -> {c['envelope_end'] * 1e3:.3f} mm")
+        print(
+            f"constant {r.vcr_kmh + dv:.1f} km/h for 30 s from the hunting state at {r.vcr_kmh + 5:.1f} km/h: "
+            f"envelope {c['envelope_start'] * 1e3:.3f} mm -> {c['envelope_end'] * 1e3:.3f} mm"
+        )
     t0 = time.perf_counter()
     lin = linear_critical_speed(model, wrt, cs.linear_amplitude_mm * 1e-3, cs.linear_speeds_kmh, settings)
-    print(f"linear critical speed {lin['bound']} {lin['vcr_lin']:.1f} km/h at {lin['frequency_at_vcr_Hz']:.2f} Hz "
-          f"(equivalent conicity at {cs.linear_amplitude_mm} mm), {time.perf_counter() - t0:.2f} s")
+    print(
+        f"linear critical speed {lin['bound']} {lin['vcr_lin']:.1f} km/h at {lin['frequency_at_vcr_Hz']:.2f} Hz "
+        f"(equivalent conicity at {cs.linear_amplitude_mm} mm), {time.perf_counter() - t0:.2f} s"
+    )
 
 
 if __name__ == "__main__":

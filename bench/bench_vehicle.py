@@ -32,10 +32,12 @@ def main(repeat: int = 3):
         res = sim.run()
         walls.append(res.wall_time)
         rtf.append(res.real_time_factor)
-    print(f"track run {lay.length / 1e3:.2f} km at {cfg['vehicle']['speed_kmh']:.0f} km/h, {res.t[-1]:.1f} s simulated "
-          f"({res.status}): median wall {statistics.median(walls):.2f} s over {repeat} runs "
-          f"(min {min(walls):.2f}, max {max(walls):.2f}); real-time factor {statistics.median(rtf):.1f}; "
-          f"first call incl. compile/cache load and table {setup:.1f} s")
+    print(
+        f"track run {lay.length / 1e3:.2f} km at {cfg['vehicle']['speed_kmh']:.0f} km/h, {res.t[-1]:.1f} s simulated "
+        f"({res.status}): median wall {statistics.median(walls):.2f} s over {repeat} runs "
+        f"(min {min(walls):.2f}, max {max(walls):.2f}); real-time factor {statistics.median(rtf):.1f}; "
+        f"first call incl. compile/cache load and table {setup:.1f} s"
+    )
 
 
 if __name__ == "__main__":

@@ -35,5 +35,7 @@ for _ in range(n):
     t = time.perf_counter()
     w = run_wear(run, wheel, settings.law, 0.3, 0.46, every=every)
     times.append(time.perf_counter() - t)
-print(f"wear of one run at {settings.sample_hz:g} Hz: median {statistics.median(times):.2f} s ({n} runs, min "
-      f"{min(times):.2f}, max {max(times):.2f}); worn volume of wheel 1 right {w.volume[0] * 1e9:.2f} mm^3")
+print(
+    f"wear of one run at {settings.sample_hz:g} Hz: median {statistics.median(times):.2f} s ({n} runs, min "
+    f"{min(times):.2f}, max {max(times):.2f}); worn volume of wheel 1 right {w.volume[0] * 1e9:.2f} mm^3"
+)

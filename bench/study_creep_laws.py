@@ -3,7 +3,6 @@
 2 /m, a/b 0.3–3, wheel–rail normal forces and contact sizes. Errors in units of μN; sign agreement of Fx, Fy
 where the exact |F| > 0.02 μN. Usage: python bench/study_creep_laws.py [cases] [grid]"""
 
-import statistics
 import sys
 import time
 
@@ -13,8 +12,13 @@ from wpfts.contact import creep_forces
 from wpfts.contact.exact import exact_rolling
 
 MU, G, NU = 0.3, 82e9, 0.28
-LAWS = {"table": {}, "polach": {}, "fastsim": {"nx": 20, "ny": 20}, "fastsim_modified": {"nx": 20, "ny": 20},
-        "kalker": {}}
+LAWS = {
+    "table": {},
+    "polach": {},
+    "fastsim": {"nx": 20, "ny": 20},
+    "fastsim_modified": {"nx": 20, "ny": 20},
+    "kalker": {},
+}
 
 
 def cases(n, seed=19):
@@ -34,8 +38,12 @@ def cases(n, seed=19):
 def main(n=200, grid=40):
     a, b, N, xi, eta, phi = cases(n)
     t0 = time.perf_counter()
-    ex = np.array([[r.Fx, r.Fy, r.Mz] for r in (exact_rolling(*k, mu=MU, G=G, nu=NU, grid=(grid, grid))
-                                                 for k in zip(a, b, N, xi, eta, phi))])
+    ex = np.array(
+        [
+            [r.Fx, r.Fy, r.Mz]
+            for r in (exact_rolling(*k, mu=MU, G=G, nu=NU, grid=(grid, grid)) for k in zip(a, b, N, xi, eta, phi))
+        ]
+    )
     print(f"exact ({grid}x{grid}): {n} cases in {time.perf_counter() - t0:.1f} s")
     muN = MU * N
     print("| law | median error Fx, Fy (μN) | max error | sign errors Fx, Fy (|F| > 0.02 μN) |")
@@ -45,9 +53,11 @@ def main(n=200, grid=40):
         err = np.abs(np.column_stack([r.Fx - ex[:, 0], r.Fy - ex[:, 1]])) / muN[:, None]
         big = np.abs(ex[:, :2]) > 0.02 * muN[:, None]
         sign = (np.sign(np.column_stack([r.Fx, r.Fy])) != np.sign(ex[:, :2])) & big
-        print(f"| {law} | {np.median(err[:, 0]):.3f}, {np.median(err[:, 1]):.3f} | {err[:, 0].max():.3f}, "
-              f"{err[:, 1].max():.3f} | {sign[:, 0].sum()}, {sign[:, 1].sum()} of {big[:, 0].sum()}, "
-              f"{big[:, 1].sum()} |")
+        print(
+            f"| {law} | {np.median(err[:, 0]):.3f}, {np.median(err[:, 1]):.3f} | {err[:, 0].max():.3f}, "
+            f"{err[:, 1].max():.3f} | {sign[:, 0].sum()}, {sign[:, 1].sum()} of {big[:, 0].sum()}, "
+            f"{big[:, 1].sum()} |"
+        )
 
 
 if __name__ == "__main__":

@@ -42,10 +42,13 @@ def main(names):
         model, wrt, settings = vehicle_on_rails(wheel, track_params(cfg), contact, vehicle, cfg["geometry"])
         r = critical_speed(model, wrt, cs, settings)
         amp = r.cycle.get("amplitudes_mm", {})
-        print(f"{name}: v_cr {r.bound} {r.vcr_kmh:.1f} km/h ({r.status}); mode {r.mode or '-'} at "
-              f"{r.frequency_Hz:.2f} Hz; amplitudes wheelset1 {amp.get('wheelset1', float('nan')):.2f}, bogie1 "
-              f"{amp.get('bogie1', float('nan')):.2f}, carbody {amp.get('carbody', float('nan')):.2f} mm; "
-              f"{r.reason}; wall {r.wall_time:.1f} s", flush=True)
+        print(
+            f"{name}: v_cr {r.bound} {r.vcr_kmh:.1f} km/h ({r.status}); mode {r.mode or '-'} at "
+            f"{r.frequency_Hz:.2f} Hz; amplitudes wheelset1 {amp.get('wheelset1', float('nan')):.2f}, bogie1 "
+            f"{amp.get('bogie1', float('nan')):.2f}, carbody {amp.get('carbody', float('nan')):.2f} mm; "
+            f"{r.reason}; wall {r.wall_time:.1f} s",
+            flush=True,
+        )
 
 
 if __name__ == "__main__":

@@ -29,10 +29,23 @@ def main(snakemake, log):
         mbs = mbs_cci(y, yc, *d, window_mm=p["window_mm"])
         row.update(mbs)
     write_parquet(pd.DataFrame([row]), snakemake.output.row, UNITS)
-    plot_cci(y, yc, snakemake.output.figure, p["sigma_mm"], title=f"{pid} on {snakemake.params.rail}",
-             cci=row["CCI_gauss"], distribution=d, mbs=mbs)
-    log.info("%s: CCI (MBS) = %.5g 1/mm, CCI (Gaussian) = %.5g 1/mm, y_b = %.3g mm", pid, row["CCI"],
-             row["CCI_gauss"], row["y_b"])
+    plot_cci(
+        y,
+        yc,
+        snakemake.output.figure,
+        p["sigma_mm"],
+        title=f"{pid} on {snakemake.params.rail}",
+        cci=row["CCI_gauss"],
+        distribution=d,
+        mbs=mbs,
+    )
+    log.info(
+        "%s: CCI (MBS) = %.5g 1/mm, CCI (Gaussian) = %.5g 1/mm, y_b = %.3g mm",
+        pid,
+        row["CCI"],
+        row["CCI_gauss"],
+        row["y_b"],
+    )
 
 
 run(snakemake, main)  # noqa: F821

@@ -20,14 +20,30 @@ def main(snakemake, log):
     # the constant-speed check at v_cr ± δ: for the baseline and the recommendations (whose numbers are shown)
     check = pid == "baseline" or pid.startswith("rec-")
     row, res, lin = stability_row(
-        model, wrt, cs, settings, check=check,
-        log=lambda t, v, e: log.info("t = %.0f s, V = %.1f km/h, envelope %.3f mm", t, v * 3.6, e * 1e3))
+        model,
+        wrt,
+        cs,
+        settings,
+        check=check,
+        log=lambda t, v, e: log.info("t = %.0f s, V = %.1f km/h, envelope %.3f mm", t, v * 3.6, e * 1e3),
+    )
     write_parquet(pd.DataFrame([{"pid": pid, **row}]), snakemake.output.row, ROW_UNITS)
     plot_critical_speed(res, lin, snakemake.output.figure, f"{wheel.name} on {p.track['rail']} {p.track['cant']}")
-    log.info("%s: v_cr %s %.2f km/h (%s: %s; %s mode at %.2f Hz); linear %s %.1f km/h at %.2f Hz; check %s; "
-             "%.1f s wall", pid, res.bound, res.vcr_kmh, res.status, res.reason, res.mode, res.frequency_Hz,
-             lin["bound"], lin["vcr_lin"], lin["frequency_at_vcr_Hz"], row.get("vcr_confirmed", "not run"),
-             row["wall_time"])
+    log.info(
+        "%s: v_cr %s %.2f km/h (%s: %s; %s mode at %.2f Hz); linear %s %.1f km/h at %.2f Hz; check %s; %.1f s wall",
+        pid,
+        res.bound,
+        res.vcr_kmh,
+        res.status,
+        res.reason,
+        res.mode,
+        res.frequency_Hz,
+        lin["bound"],
+        lin["vcr_lin"],
+        lin["frequency_at_vcr_Hz"],
+        row.get("vcr_confirmed", "not run"),
+        row["wall_time"],
+    )
 
 
 run(snakemake, main)  # noqa: F821

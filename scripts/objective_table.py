@@ -15,18 +15,30 @@ def _rows(paths):
 
 def main(snakemake, log):
     profiles = pd.read_csv(snakemake.input.profiles, comment="#")
-    parts = {"track": _rows(snakemake.input.track), "cci": _rows(snakemake.input.cci),
-             "stability": _rows(snakemake.input.stability), "rd": _rows(snakemake.input.rd)}
+    parts = {
+        "track": _rows(snakemake.input.track),
+        "cci": _rows(snakemake.input.cci),
+        "stability": _rows(snakemake.input.stability),
+        "rd": _rows(snakemake.input.rd),
+    }
     t = objective_table(profiles, parts)
     units = table_units(t, {**TRACK_UNITS, **RD_UNITS})
     write_parquet(t, snakemake.output.parquet, units)
     missing = missing_objectives(t)
-    write_csv_table(t, snakemake.output.csv,
-                    "objective table: one row per profile (sid -1 = the baseline); units: "
-                    + ", ".join(f"{k} [{v}]" for k, v in units.items())
-                    + (f"\nnot computed yet (not in the table): {', '.join(missing)}" if missing else ""))
-    log.info("%d profiles, %d ok, %d feasible; objectives not computed yet: %s", len(t),
-             int((t.status == "ok").sum()), int(t.feasible.sum()), missing or "none")
+    write_csv_table(
+        t,
+        snakemake.output.csv,
+        "objective table: one row per profile (sid -1 = the baseline); units: "
+        + ", ".join(f"{k} [{v}]" for k, v in units.items())
+        + (f"\nnot computed yet (not in the table): {', '.join(missing)}" if missing else ""),
+    )
+    log.info(
+        "%d profiles, %d ok, %d feasible; objectives not computed yet: %s",
+        len(t),
+        int((t.status == "ok").sum()),
+        int(t.feasible.sum()),
+        missing or "none",
+    )
 
 
 run(snakemake, main)  # noqa: F821

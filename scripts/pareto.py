@@ -24,8 +24,12 @@ def main(snakemake, log):
         plot_message(snakemake.output.figure, f"Pareto front {pair[0]}–{pair[1]}: not computable\n{e}")
         log.warning("%s", e)
         return
-    write_csv_table(front, snakemake.output.table, f"Pareto front of {pair[0]} and {pair[1]} over the design space "
-                    "from the RBF surrogates (predicted-feasible grid points), vcr maximised, others minimised")
+    write_csv_table(
+        front,
+        snakemake.output.table,
+        f"Pareto front of {pair[0]} and {pair[1]} over the design space "
+        "from the RBF surrogates (predicted-feasible grid points), vcr maximised, others minimised",
+    )
     recs = [r for _, r in ver.iterrows() if pair[0] in ver.columns and pair[1] in ver.columns]
     plot_pareto(front, usable_samples(table), recs, pair, snakemake.output.figure)
     log.info("Pareto front %s-%s: %d points", *pair, len(front))

@@ -19,18 +19,28 @@ def main(snakemake, log):
         prof = read_profile(path)
         sid = int(prof.name.lstrip("s"))
         dims = flange_dimensions(prof)
-        rows.append({"sid": sid, "alpha1": design.at[sid, "alpha1"], "alpha2": design.at[sid, "alpha2"],
-                     **dims.as_mm(), **check_limits(dims, limits)})
+        rows.append(
+            {
+                "sid": sid,
+                "alpha1": design.at[sid, "alpha1"],
+                "alpha2": design.at[sid, "alpha2"],
+                **dims.as_mm(),
+                **check_limits(dims, limits),
+            }
+        )
         cands.append(prof)
     bdims = flange_dimensions(base)
-    rows.insert(0, {"sid": -1, "alpha1": float("nan"), "alpha2": float("nan"), **bdims.as_mm(),
-                    **check_limits(bdims, limits)})
+    rows.insert(
+        0, {"sid": -1, "alpha1": float("nan"), "alpha2": float("nan"), **bdims.as_mm(), **check_limits(bdims, limits)}
+    )
     table = pd.DataFrame(rows)
     table["en15313_ok"] = table[["Sh_ok", "Sd_ok", "qR_ok"]].all(axis=1)
     n_bad = int((~table["en15313_ok"]).sum())
     log.info("%d profiles, %d outside the EN 15313 limits %s", len(table), n_bad, limits)
-    header = (f"EN 15313 dimensions of the baseline (sid = -1) and the RSFT candidates; limits (mm): {limits}\n"
-              "Sh flange height, Sd flange thickness, qR flange slope measure; *_ok: within the limits")
+    header = (
+        f"EN 15313 dimensions of the baseline (sid = -1) and the RSFT candidates; limits (mm): {limits}\n"
+        "Sh flange height, Sd flange thickness, qR flange slope measure; *_ok: within the limits"
+    )
     write_csv_table(table, snakemake.output.table, header=header)
     write_parquet(table, snakemake.output.parquet, UNITS)
     plot_profile_overlay(base, cands, snakemake.output.overlay, labels=[p.name for p in cands])

@@ -17,15 +17,25 @@ def main(snakemake, log):
     pid = snakemake.wildcards.pid
     wheel = read_profile(snakemake.input.profile)
     rf = prepare_rd_run(wheel, p.track, p.contact, p.vehicle, p.geometry, p.rd)
-    log.info("%s: %d wheelset modes, %d + %d track modes per rail, %d states; track modes in %.1f s", pid,
-             rf.wom.size, rf.track_modes["vertical"].n, rf.track_modes["lateral"].n, rf.n_state, rf.t_modes)
+    log.info(
+        "%s: %d wheelset modes, %d + %d track modes per rail, %d states; track modes in %.1f s",
+        pid,
+        rf.wom.size,
+        rf.track_modes["vertical"].n,
+        rf.track_modes["lateral"].n,
+        rf.n_state,
+        rf.t_modes,
+    )
     row, res, out = rd_row(rf, log=lambda t: log.info("t = %.3f s", t))
     write_parquet(pd.DataFrame([{"pid": pid, **row}]), snakemake.output.row, UNITS)
     title = f"{wheel.name} on {p.track['rail']} {p.track['cant']}"
     if out is None:  # the run ended early: RD is NaN, the table row says why; the figure and curves say so too
         log.warning("%s: rigid–flexible run %s: %s", pid, row["rd_status"], row["rd_reason"])
-        write_csv_table(pd.DataFrame({"theta_deg": []}), snakemake.output.curves,
-                        f"{title}: no curves, the rigid–flexible run {row['rd_status']}: {row['rd_reason']}")
+        write_csv_table(
+            pd.DataFrame({"theta_deg": []}),
+            snakemake.output.curves,
+            f"{title}: no curves, the rigid–flexible run {row['rd_status']}: {row['rd_reason']}",
+        )
         plot_rd(res, None, snakemake.output.figure, title, reason=f"{row['rd_status']}: {row['rd_reason']}")
         return
     cols = {"theta_deg": np.degrees(out["wear"]["theta"])}
@@ -33,12 +43,21 @@ def main(snakemake, log):
         for s in range(2):
             cols[f"ws{k + 1}_{SIDES[s]}_initial_um"] = res.oor[k, s] * 1e6
             cols[f"ws{k + 1}_{SIDES[s]}_wear_nm"] = out["wear"]["wear"][k, s] * 1e9
-    write_csv_table(pd.DataFrame(cols), snakemake.output.curves,
-                    f"{title}: initial out-of-roundness (µm) and circumferential wear (nm) after "
-                    f"{res.settings.revolutions:g} revolutions, per wheel; RD = {row['RD']:.6g} nm")
+    write_csv_table(
+        pd.DataFrame(cols),
+        snakemake.output.curves,
+        f"{title}: initial out-of-roundness (µm) and circumferential wear (nm) after "
+        f"{res.settings.revolutions:g} revolutions, per wheel; RD = {row['RD']:.6g} nm",
+    )
     plot_rd(res, out, snakemake.output.figure, title)
-    log.info("%s: RD %.5g nm (%s), mean wear %.4g nm; run %.1f s wall", pid, row["RD"], row["RD_wheel"],
-             row["wear_mean_nm"], row["rd_wall_time"])
+    log.info(
+        "%s: RD %.5g nm (%s), mean wear %.4g nm; run %.1f s wall",
+        pid,
+        row["RD"],
+        row["RD_wheel"],
+        row["wear_mean_nm"],
+        row["rd_wall_time"],
+    )
 
 
 run(snakemake, main)  # noqa: F821

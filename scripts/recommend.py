@@ -27,15 +27,30 @@ def main(snakemake, log):
         plot_message(snakemake.output.figure, f"weight case {case_name}: not computable\n{e}")
         log.warning("case %s: not computable: %s", case_name, e)
     else:
-        out.update(status="ok" if res["recommendations"] else "no feasible recommendation", reason="",
-                   **{k: v for k, v in res.items() if not k.startswith("_")})
+        out.update(
+            status="ok" if res["recommendations"] else "no feasible recommendation",
+            reason="",
+            **{k: v for k, v in res.items() if not k.startswith("_")},
+        )
         t = usable_samples(table)
-        plot_response(res["_surrogate"], res["_feasible"], t[["alpha1", "alpha2"]].to_numpy(float),
-                      res["recommendations"], p.bounds, snakemake.output.figure,
-                      f"case {case_name}: {p.case}; LOO RMSE {res['loo_rmse']:.3g}")
+        plot_response(
+            res["_surrogate"],
+            res["_feasible"],
+            t[["alpha1", "alpha2"]].to_numpy(float),
+            res["recommendations"],
+            p.bounds,
+            snakemake.output.figure,
+            f"case {case_name}: {p.case}; LOO RMSE {res['loo_rmse']:.3g}",
+        )
         for r in res["recommendations"]:
-            log.info("case %s, region %d: alpha1 %.5f, alpha2 %.5f, o %.4g", case_name, r["region"], r["alpha1"],
-                     r["alpha2"], r["predicted_o"])
+            log.info(
+                "case %s, region %d: alpha1 %.5f, alpha2 %.5f, o %.4g",
+                case_name,
+                r["region"],
+                r["alpha1"],
+                r["alpha2"],
+                r["predicted_o"],
+            )
     with atomic_path(snakemake.output.json) as tmp:
         tmp.write_text(json.dumps(out, indent=1))
 

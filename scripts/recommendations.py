@@ -14,13 +14,25 @@ def main(snakemake, log):
     for path in snakemake.input:
         d = json.loads(open(path).read())
         for r in d.get("recommendations", []):
-            rows.append({"rid": f"{d['case']}-R{r['region']}", "case": d["case"], "region": r["region"],
-                         "alpha1": r["alpha1"], "alpha2": r["alpha2"], "predicted_o": r["predicted_o"],
-                         **{f"pred_{k}": v for k, v in r["predicted"].items()}})
+            rows.append(
+                {
+                    "rid": f"{d['case']}-R{r['region']}",
+                    "case": d["case"],
+                    "region": r["region"],
+                    "alpha1": r["alpha1"],
+                    "alpha2": r["alpha2"],
+                    "predicted_o": r["predicted_o"],
+                    **{f"pred_{k}": v for k, v in r["predicted"].items()},
+                }
+            )
     cols = ["rid", "case", "region", "alpha1", "alpha2", "predicted_o"]
     table = pd.DataFrame(rows, columns=cols if not rows else None)
-    write_csv_table(table, snakemake.output[0], "recommended profiles of every weight case (rid = case-R<region>); "
-                    "pred_*: the RBF surrogate's prediction of each objective at the recommendation")
+    write_csv_table(
+        table,
+        snakemake.output[0],
+        "recommended profiles of every weight case (rid = case-R<region>); "
+        "pred_*: the RBF surrogate's prediction of each objective at the recommendation",
+    )
     log.info("%d recommendations from %d cases", len(table), len(snakemake.input))
 
 

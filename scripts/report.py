@@ -22,9 +22,19 @@ from wpfts.profiles import read_profile
 from wpfts.report.optimise import plot_recommended
 from wpfts.tables import read_parquet
 
-UNIT_SCALE = {"wt": (1e-3, "kJ"), "wf": (1e-3, "kJ"), "fsu": (1, "m"), "Q": (1e-3, "kN"), "H": (1e-3, "kN"),
-              "fde": (1, "–"), "eta": (1, "–"), "vcr": (1, "km/h"), "Nmv": (1, "–"), "CCI": (1, "1/mm"),
-              "RD": (1, "nm")}
+UNIT_SCALE = {
+    "wt": (1e-3, "kJ"),
+    "wf": (1e-3, "kJ"),
+    "fsu": (1, "m"),
+    "Q": (1e-3, "kN"),
+    "H": (1e-3, "kN"),
+    "fde": (1, "–"),
+    "eta": (1, "–"),
+    "vcr": (1, "km/h"),
+    "Nmv": (1, "–"),
+    "CCI": (1, "1/mm"),
+    "RD": (1, "nm"),
+}
 
 
 def _img(path, width=760):
@@ -44,8 +54,11 @@ def _vcr_note(r) -> dict:
     f = r.get("vcr_freq_Hz", np.nan)
     mode = r.get("vcr_mode", "") or ""
     conf = r.get("vcr_confirmed", None)
-    check = "–" if conf is None or (isinstance(conf, float) and not np.isfinite(conf)) else (
-        "confirmed" if bool(conf) else "NOT confirmed")
+    check = (
+        "–"
+        if conf is None or (isinstance(conf, float) and not np.isfinite(conf))
+        else ("confirmed" if bool(conf) else "NOT confirmed")
+    )
     return {"v_cr mode": f"{mode} {f:.2f} Hz" if mode and np.isfinite(f) else "–", "v_cr ± δ check": check}
 
 
@@ -68,10 +81,19 @@ def _in_units(df: pd.DataFrame) -> pd.DataFrame:
 def _commit(scriptdir) -> str:
     """The workflow's git commit (with '+changes' when its tree differs from it), or 'unknown'."""
     try:
-        sha = subprocess.run(["git", "-C", str(scriptdir), "rev-parse", "--short=12", "HEAD"], capture_output=True,
-                             text=True, timeout=10, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "-C", str(scriptdir), "status", "--porcelain", "--untracked-files=no"],
-                               capture_output=True, text=True, timeout=10).stdout.strip()
+        sha = subprocess.run(
+            ["git", "-C", str(scriptdir), "rev-parse", "--short=12", "HEAD"],
+            capture_output=True,
+            text=True,
+            timeout=10,
+            check=True,
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "-C", str(scriptdir), "status", "--porcelain", "--untracked-files=no"],
+            capture_output=True,
+            text=True,
+            timeout=10,
+        ).stdout.strip()
         return sha + ("+changes" if dirty else "")
     except (OSError, subprocess.SubprocessError):
         return "unknown (not a git checkout)"
@@ -99,39 +121,62 @@ def main(snakemake, log):
     cfg_text = Path(inp.config_copy).read_text()
     cfg_hash = hashlib.sha256(cfg_text.encode()).hexdigest()
     bounds = snakemake.params.bounds
-    parts = ["<html><head><meta charset='utf-8'><title>WPFTS-open report</title><style>"
-             "body{font-family:sans-serif;max-width:1100px;margin:auto} table.t{border-collapse:collapse;font-size:12px}"
-             "table.t td,table.t th{padding:2px 6px;border-bottom:1px solid #ddd;text-align:right}</style></head><body>",
-             f"<h1>WPFTS-open: {html.escape(snakemake.params.run)}</h1>",
-             f"<p class='prov'>wpfts {html.escape(__version__)}, commit {html.escape(_commit(snakemake.params.basedir))}; "
-             f"configuration <a href='config.yaml'>config.yaml</a> (sha256 {cfg_hash[:12]}, in full at the end of "
-             "this page).</p>",
-             f"<p>Baseline {html.escape(snakemake.params.baseline)} on {html.escape(snakemake.params.rail)}; "
-             f"{int((table.sid >= 0).sum())} samples, {int(((table.sid >= 0) & (table.status == 'ok')).sum())} "
-             f"computed, {int(((table.sid >= 0) & table.feasible).sum())} feasible (EN 15313 dimensions and "
-             "EN 14363 limits). Every number below comes from the project's models; "
-             "predictions are the RBF surrogate's.</p>"]
+    parts = [
+        "<html><head><meta charset='utf-8'><title>WPFTS-open report</title><style>"
+        "body{font-family:sans-serif;max-width:1100px;margin:auto} table.t{border-collapse:collapse;font-size:12px}"
+        "table.t td,table.t th{padding:2px 6px;border-bottom:1px solid #ddd;text-align:right}</style></head><body>",
+        f"<h1>WPFTS-open: {html.escape(snakemake.params.run)}</h1>",
+        f"<p class='prov'>wpfts {html.escape(__version__)}, commit {html.escape(_commit(snakemake.params.basedir))}; "
+        f"configuration <a href='config.yaml'>config.yaml</a> (sha256 {cfg_hash[:12]}, in full at the end of "
+        "this page).</p>",
+        f"<p>Baseline {html.escape(snakemake.params.baseline)} on {html.escape(snakemake.params.rail)}; "
+        f"{int((table.sid >= 0).sum())} samples, {int(((table.sid >= 0) & (table.status == 'ok')).sum())} "
+        f"computed, {int(((table.sid >= 0) & table.feasible).sum())} feasible (EN 15313 dimensions and "
+        "EN 14363 limits). Every number below comes from the project's models; "
+        "predictions are the RBF surrogate's.</p>",
+    ]
     if missing:
-        parts.append(f"<p><b>Not computed yet:</b> {', '.join(missing)} — weight cases that weigh them are "
-                     "reported as not computable.</p>")
+        parts.append(
+            f"<p><b>Not computed yet:</b> {', '.join(missing)} — weight cases that weigh them are "
+            "reported as not computable.</p>"
+        )
     # Table 2: baseline and each recommendation, simulated (predicted)
-    rows = [{"profile": "baseline", "α1": "", "α2": "", **{f"{c} [{UNIT_SCALE[c][1]}]": _fmt(base[c], c) for c in objs},
-             **_vcr_note(base), "feasible": bool(base.feasible)}]
+    rows = [
+        {
+            "profile": "baseline",
+            "α1": "",
+            "α2": "",
+            **{f"{c} [{UNIT_SCALE[c][1]}]": _fmt(base[c], c) for c in objs},
+            **_vcr_note(base),
+            "feasible": bool(base.feasible),
+        }
+    ]
     flagged = []
     for _, r in ver.iterrows():
         edge = on_bounds(r, bounds)
-        rows.append({"profile": r.rid, "α1": f"{r.alpha1:.4f}", "α2": f"{r.alpha2:.4f}",
-                     **{f"{c} [{UNIT_SCALE[c][1]}]": f"{_fmt(r[c], c)} ({_fmt(r.get('pred_' + c), c)})" for c in objs},
-                     **_vcr_note(r), "feasible": bool(r.feasible), "on a design bound": ", ".join(edge) or "–"})
+        rows.append(
+            {
+                "profile": r.rid,
+                "α1": f"{r.alpha1:.4f}",
+                "α2": f"{r.alpha2:.4f}",
+                **{f"{c} [{UNIT_SCALE[c][1]}]": f"{_fmt(r[c], c)} ({_fmt(r.get('pred_' + c), c)})" for c in objs},
+                **_vcr_note(r),
+                "feasible": bool(r.feasible),
+                "on a design bound": ", ".join(edge) or "–",
+            }
+        )
         if edge:
             flagged.append(f"{r.rid} ({', '.join(edge)})")
-    parts += ["<h2>Baseline and recommended profiles (simulated; in brackets the surrogate's prediction)</h2>",
-              _table(pd.DataFrame(rows))]
+    parts += [
+        "<h2>Baseline and recommended profiles (simulated; in brackets the surrogate's prediction)</h2>",
+        _table(pd.DataFrame(rows)),
+    ]
     if flagged:
         parts.append(
             f"<p class='flag'><b>On a design bound:</b> {html.escape('; '.join(flagged))}. The optimum of these "
             "weight cases may lie outside the design space: widen <code>design.bounds</code> (within the "
-            "method's ranges) and run again to see whether it does.</p>")
+            "method's ranges) and run again to see whether it does.</p>"
+        )
     # recommended profiles and conicity
     prof = {Path(p).stem: read_profile(p) for p in inp.rec_profiles}
     curves = {}
@@ -141,7 +186,10 @@ def main(snakemake, log):
     fig = snakemake.output.profiles
     plot_recommended(read_profile(inp.baseline), prof, curves, fig)
     parts += ["<h2>Recommended profiles and their equivalent conicity</h2>", _img(fig)]
-    parts += [f"<h2>Pareto front {' – '.join(snakemake.params.pareto)} and the recommendations</h2>", _img(inp.pareto, 560)]
+    parts += [
+        f"<h2>Pareto front {' – '.join(snakemake.params.pareto)} and the recommendations</h2>",
+        _img(inp.pareto, 560),
+    ]
     # weight cases
     parts.append("<h2>Weight cases</h2>")
     for jpath, fpath in zip(inp.cases, inp.case_figures):
@@ -151,9 +199,11 @@ def main(snakemake, log):
             parts.append(f"<p>Not computable: {html.escape(d['reason'])}</p>")
             continue
         wa = ", ".join(f"{k} {v:.3g}" for k, v in d["w_adaptive"].items() if d["w_manual"].get(k, 0) > 0)
-        parts.append(f"<p>{d['samples']} samples; surrogate leave-one-out RMSE {d['loo_rmse']:.3g} (o); adaptive "
-                     f"weights of the weighted objectives: {wa}; constraints: "
-                     f"{html.escape('; '.join(d.get('constraints', [])) or 'none')}; status {d['status']}.</p>")
+        parts.append(
+            f"<p>{d['samples']} samples; surrogate leave-one-out RMSE {d['loo_rmse']:.3g} (o); adaptive "
+            f"weights of the weighted objectives: {wa}; constraints: "
+            f"{html.escape('; '.join(d.get('constraints', [])) or 'none')}; status {d['status']}.</p>"
+        )
         parts.append(_img(fpath, 560))
         v = ver[ver.case == d["case"]]
         if len(v):
@@ -161,22 +211,40 @@ def main(snakemake, log):
             parts.append(_table(_in_units(v[[c for c in cols if c in v.columns]])))
     if inp.wear:  # the paper's Case I check: predicted shape stability against simulated long-term wear
         wt = pd.read_csv(inp.wear[0], comment="#")
-        cols = ["pid", "status", "km", "max_depth_mm", "Sh_mm", "Sd_mm", "qR_mm", "conicity_3mm_new",
-                "conicity_3mm_worn", "CCI_new", "reprofiling_km", "reprofiling_reason"]
-        parts += ["<h2>Long-term wear of the baseline and the recommendations (the paper's Fig. 14)</h2>",
-                  "<p>Each profile worn on the virtual track with its profile updated as it wears (docs/model.md "
-                  "§18; Jendel's dry map, which wears about 15 times faster than the published field rate, so the "
-                  "depths and mileages compare the profiles with each other, not with the field). CCI_new is the "
-                  "shape-stability objective the recommendation was chosen by.</p>",
-                  _img(inp.wear[1]), _table(wt[[c for c in cols if c in wt.columns]])]
-    parts += ["<h2>Baseline runs</h2>", *[_img(p) for p in inp.baseline_figures],
-              "<h2>Objective table (all profiles)</h2>",
-              "<p>In the units of the tables above; the objective table files keep SI units "
-              f"({html.escape(', '.join(f'{k} [{u}]' for k, u in units.items() if k in objs))}).</p>",
-              _table(_in_units(table[["sid", "alpha1", "alpha2", "status", "feasible", *objs]])),
-              "<h2>Configuration of this run</h2>",
-              f"<details><summary>config.yaml (sha256 {cfg_hash})</summary><pre>{html.escape(cfg_text)}</pre></details>",
-              "</body></html>"]
+        cols = [
+            "pid",
+            "status",
+            "km",
+            "max_depth_mm",
+            "Sh_mm",
+            "Sd_mm",
+            "qR_mm",
+            "conicity_3mm_new",
+            "conicity_3mm_worn",
+            "CCI_new",
+            "reprofiling_km",
+            "reprofiling_reason",
+        ]
+        parts += [
+            "<h2>Long-term wear of the baseline and the recommendations (the paper's Fig. 14)</h2>",
+            "<p>Each profile worn on the virtual track with its profile updated as it wears (docs/model.md "
+            "§18; Jendel's dry map, which wears about 15 times faster than the published field rate, so the "
+            "depths and mileages compare the profiles with each other, not with the field). CCI_new is the "
+            "shape-stability objective the recommendation was chosen by.</p>",
+            _img(inp.wear[1]),
+            _table(wt[[c for c in cols if c in wt.columns]]),
+        ]
+    parts += [
+        "<h2>Baseline runs</h2>",
+        *[_img(p) for p in inp.baseline_figures],
+        "<h2>Objective table (all profiles)</h2>",
+        "<p>In the units of the tables above; the objective table files keep SI units "
+        f"({html.escape(', '.join(f'{k} [{u}]' for k, u in units.items() if k in objs))}).</p>",
+        _table(_in_units(table[["sid", "alpha1", "alpha2", "status", "feasible", *objs]])),
+        "<h2>Configuration of this run</h2>",
+        f"<details><summary>config.yaml (sha256 {cfg_hash})</summary><pre>{html.escape(cfg_text)}</pre></details>",
+        "</body></html>",
+    ]
     with atomic_path(snakemake.output.html) as tmp:
         tmp.write_text("\n".join(parts))
     log.info("report with %d cases, %d recommendations", len(inp.cases), len(ver))

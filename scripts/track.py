@@ -17,11 +17,18 @@ def main(snakemake, log):
     layout = design_layout(p.curves, p.straight_m, p.transitions, p.directions)
     s = np.array(sorted({0.0, *[seg.start + seg.length for seg in layout.segments]}))
     k, h = layout.at(s)
-    write_csv_table(pd.DataFrame({"s_m": s, "curvature_1pm": k, "cant_mm": h * 1e3}), snakemake.output.layout,
-                    header=f"design layout knots ({p.transitions} transitions): curvature + left, cant outer rail up; "
-                           "linear between knots")
-    irr_cfg = {"file": snakemake.input.irregularities or None, "spectrum": p.spectrum, "step_m": p.step_m,
-               "wavelengths_m": p.wavelengths_m}
+    write_csv_table(
+        pd.DataFrame({"s_m": s, "curvature_1pm": k, "cant_mm": h * 1e3}),
+        snakemake.output.layout,
+        header=f"design layout knots ({p.transitions} transitions): curvature + left, cant outer rail up; "
+        "linear between knots",
+    )
+    irr_cfg = {
+        "file": snakemake.input.irregularities or None,
+        "spectrum": p.spectrum,
+        "step_m": p.step_m,
+        "wavelengths_m": p.wavelengths_m,
+    }
     irr, spec = configured_irregularities(irr_cfg, layout.length, p.seed)
     with atomic_path(snakemake.output.irregularities) as tmp:
         with h5py.File(tmp, "w", locking=H5_LOCKING) as f:
@@ -33,8 +40,13 @@ def main(snakemake, log):
             g.attrs["layout_length_m"] = layout.length
     plot_irregularities(irr, snakemake.output.figure, spec, tuple(p.wavelengths_m))
     plot_layout(layout, snakemake.output.layout_figure)
-    log.info("layout %.1f m in %d segments; irregularities %s, RMS vertical %.2f mm", layout.length,
-             len(layout.segments), irr.source, np.std(irr.components()["vertical"]) * 1e3)
+    log.info(
+        "layout %.1f m in %d segments; irregularities %s, RMS vertical %.2f mm",
+        layout.length,
+        len(layout.segments),
+        irr.source,
+        np.std(irr.components()["vertical"]) * 1e3,
+    )
 
 
 run(snakemake, main)  # noqa: F821

@@ -5,8 +5,15 @@ import numpy as np
 import pandas as pd
 from _helpers import run
 
-from wpfts.assess.track_run import (OBJECTIVES, REQUIRED, UNITS, displacement_distribution, prepared, run_series,
-                                    track_objectives)
+from wpfts.assess.track_run import (
+    OBJECTIVES,
+    REQUIRED,
+    UNITS,
+    displacement_distribution,
+    prepared,
+    run_series,
+    track_objectives,
+)
 from wpfts.report.vehicle import plot_track_objectives
 from wpfts.tables import write_csv_table, write_parquet
 from wpfts.vehicle.parameters import DEFAULT_FILE, derived_quantities, load_vehicle
@@ -17,8 +24,7 @@ def main(snakemake, log):
     pid = snakemake.wildcards.pid
     path = snakemake.input.run
     r = read_run(path, only=REQUIRED)  # the channels the objectives use (not the bodies' states)
-    q0 = derived_quantities(load_vehicle(snakemake.params.vehicle_file or DEFAULT_FILE))[
-        "static_wheel_load_N"]
+    q0 = derived_quantities(load_vehicle(snakemake.params.vehicle_file or DEFAULT_FILE))["static_wheel_load_N"]
     status, reason = str(r.attrs.get("status", "ok")), str(r.attrs.get("reason", ""))
     row = {"pid": pid, "status": status, "reason": reason}
     if status == "ok":
@@ -26,8 +32,9 @@ def main(snakemake, log):
         obj = track_objectives(r, q0, name=path, include_spin=snakemake.params.include_spin, pre=pre)
         row.update(obj)
         centres, dens, n = displacement_distribution(r)
-        plot_track_objectives(run_series(r, path, pre), obj, (centres, dens), snakemake.output.figure,
-                              f"{r.attrs.get('profile', pid)}")
+        plot_track_objectives(
+            run_series(r, path, pre), obj, (centres, dens), snakemake.output.figure, f"{r.attrs.get('profile', pid)}"
+        )
         log.info("%s: %s", pid, ", ".join(f"{k} = {obj[k]:.6g} {UNITS[k]}" for k in OBJECTIVES))
     else:
         # a run that did not complete (derailed, diverged) has no objectives: NaN with the run's reason
@@ -36,10 +43,13 @@ def main(snakemake, log):
         plot_track_objectives(None, None, None, snakemake.output.figure, f"{pid}: run {status} ({reason})")
         log.warning("%s: the run ended %s (%s): objectives NaN", pid, status, reason)
     write_parquet(pd.DataFrame([row]), snakemake.output.row, UNITS)
-    write_csv_table(pd.DataFrame({"y_mm": centres, "density_per_mm": dens}), snakemake.output.distribution,
-                    f"lateral displacement of wheelset 1 relative to the rails over the run of {pid} "
-                    f"(+ right), histogram density over {n} samples at {r.attrs.get('output_hz')} Hz, bins "
-                    "0.1 mm, normalised over all samples")
+    write_csv_table(
+        pd.DataFrame({"y_mm": centres, "density_per_mm": dens}),
+        snakemake.output.distribution,
+        f"lateral displacement of wheelset 1 relative to the rails over the run of {pid} "
+        f"(+ right), histogram density over {n} samples at {r.attrs.get('output_hz')} Hz, bins "
+        "0.1 mm, normalised over all samples",
+    )
 
 
 run(snakemake, main)  # noqa: F821

@@ -17,8 +17,15 @@ def main(snakemake, log):
     res = sim.run(chunk_s=10.0, log=lambda t, s: log.info("t = %.0f s, s = %.0f m", t, s))
     write_run(res, snakemake.output.run, attrs={"profile": wheel.name, "pid": snakemake.wildcards.pid})
     plot_track_run(res, snakemake.output.figure, f"{wheel.name} on {p.track['rail']} {p.track['cant']}")
-    log.info("%s: %s (%s); %.0f s simulated in %.1f s wall, real-time factor %.1f", wheel.name, res.status,
-             res.reason, res.t[-1], res.wall_time, res.real_time_factor)
+    log.info(
+        "%s: %s (%s); %.0f s simulated in %.1f s wall, real-time factor %.1f",
+        wheel.name,
+        res.status,
+        res.reason,
+        res.t[-1],
+        res.wall_time,
+        res.real_time_factor,
+    )
 
 
 run(snakemake, main)  # noqa: F821

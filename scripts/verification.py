@@ -29,25 +29,45 @@ def main(snakemake, log):
         prof = read_profile(next(p for p in snakemake.input.profiles if p.endswith(f"/{pid}.csv")))
         dims = flange_dimensions(prof)
         ok = check_limits(dims, snakemake.params.limits)
-        row = {"rid": r.rid, "case": r.case, "region": r.region, "alpha1": r.alpha1, "alpha2": r.alpha2,
-               "status": s["status"], **dims.as_mm(), "en15313_ok": all(ok.values()),
-               "safety_ok": bool(s.get("safety_ok", False)), "vcr_status": s.get("vcr_status", ""),
-               "vcr_mode": s.get("vcr_mode", ""), "vcr_freq_Hz": s.get("vcr_freq_Hz", np.nan),
-               "vcr_confirmed": s.get("vcr_confirmed", None)}
+        row = {
+            "rid": r.rid,
+            "case": r.case,
+            "region": r.region,
+            "alpha1": r.alpha1,
+            "alpha2": r.alpha2,
+            "status": s["status"],
+            **dims.as_mm(),
+            "en15313_ok": all(ok.values()),
+            "safety_ok": bool(s.get("safety_ok", False)),
+            "vcr_status": s.get("vcr_status", ""),
+            "vcr_mode": s.get("vcr_mode", ""),
+            "vcr_freq_Hz": s.get("vcr_freq_Hz", np.nan),
+            "vcr_confirmed": s.get("vcr_confirmed", None),
+        }
         for c in OBJECTIVE_ORDER:
             if c in s.index:
                 pred = r.get(f"pred_{c}", np.nan)
                 row[c] = s[c]
                 row[f"pred_{c}"] = pred
-                long.append({"rid": r.rid, "case": r.case, "objective": c, "predicted": pred, "simulated": s[c],
-                             "relative_error": (pred - s[c]) / s[c] if s[c] else np.nan})
+                long.append(
+                    {
+                        "rid": r.rid,
+                        "case": r.case,
+                        "objective": c,
+                        "predicted": pred,
+                        "simulated": s[c],
+                        "relative_error": (pred - s[c]) / s[c] if s[c] else np.nan,
+                    }
+                )
         row["feasible"] = row["en15313_ok"] and row["safety_ok"]
         wide.append(row)
     cols = ["rid", "case", "region", "alpha1", "alpha2", "status", "feasible"]  # kept when nothing was recommended
     write_parquet(pd.DataFrame(wide) if wide else pd.DataFrame(columns=cols), snakemake.output.table, {})
-    write_csv_table(pd.DataFrame(long, columns=["rid", "case", "objective", "predicted", "simulated",
-                                                "relative_error"]), snakemake.output.long,
-                    "predicted (RBF surrogate) against simulated objective of every recommended profile")
+    write_csv_table(
+        pd.DataFrame(long, columns=["rid", "case", "objective", "predicted", "simulated", "relative_error"]),
+        snakemake.output.long,
+        "predicted (RBF surrogate) against simulated objective of every recommended profile",
+    )
     log.info("%d recommendations verified", len(wide))
 
 

@@ -16,15 +16,41 @@ def main(snakemake, log):
     wheel = read_profile(snakemake.input.profile)
     irr = read_irregularities_h5(snakemake.input.irregularities)
     out = Path(snakemake.output.summary).parent
-    summary = configured_wear(wheel, out, track_params=p.track, track_cfg=p.track_cfg, irregularities=irr,
-                              contact=p.contact, vehicle=p.vehicle, geometry=p.geometry, cci=p.cci, wear=p.wear,
-                              limits=p.limits, log=log.info)
+    summary = configured_wear(
+        wheel,
+        out,
+        track_params=p.track,
+        track_cfg=p.track_cfg,
+        irregularities=irr,
+        contact=p.contact,
+        vehicle=p.vehicle,
+        geometry=p.geometry,
+        cci=p.cci,
+        wear=p.wear,
+        limits=p.limits,
+        log=log.info,
+    )
     evo, _ = read_parquet(snakemake.output.evolution)
-    plot_wear(wheel, read_profile(snakemake.output.worn), snakemake.output.depth, evo, summary,
-              snakemake.output.figure, f"{snakemake.wildcards.pid} ({wheel.name})")
-    log.info("%s: %s, %.0f km in %d steps, max depth %.3f mm, reprofiling %s (%s), %.0f s", wheel.name,
-             summary["status"], summary["km"][-1], summary["steps"], summary["max_depth_mm"][-1],
-             summary["reprofiling_km"], summary["reprofiling_reason"], summary["wall_time_s"])
+    plot_wear(
+        wheel,
+        read_profile(snakemake.output.worn),
+        snakemake.output.depth,
+        evo,
+        summary,
+        snakemake.output.figure,
+        f"{snakemake.wildcards.pid} ({wheel.name})",
+    )
+    log.info(
+        "%s: %s, %.0f km in %d steps, max depth %.3f mm, reprofiling %s (%s), %.0f s",
+        wheel.name,
+        summary["status"],
+        summary["km"][-1],
+        summary["steps"],
+        summary["max_depth_mm"][-1],
+        summary["reprofiling_km"],
+        summary["reprofiling_reason"],
+        summary["wall_time_s"],
+    )
 
 
 run(snakemake, main)  # noqa: F821

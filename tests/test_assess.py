@@ -97,8 +97,9 @@ def test_fatigue_index_by_hand():
     assert fi == pytest.approx(0.3 - 2 * np.pi * 36e-6 * 300e6 / 240e3, rel=1e-12)
     s = np.linspace(0, 100, 101)
     Fx = np.where(s < 40, 24e3, 10e3)  # FI > 0 over the first 40 m only
-    assert surface_fatigue(s, Fx, np.zeros_like(s), np.full_like(s, 80e3), np.full_like(s, 6e-3),
-                           np.full_like(s, 6e-3)) == pytest.approx(40.0, abs=1.0)
+    assert surface_fatigue(
+        s, Fx, np.zeros_like(s), np.full_like(s, 80e3), np.full_like(s, 6e-3), np.full_like(s, 6e-3)
+    ) == pytest.approx(40.0, abs=1.0)
 
 
 def test_usfd_wear_function():
@@ -106,7 +107,9 @@ def test_usfd_wear_function():
 
     x = np.array([0.0, 5.0, 10.0, 10.4, 50.0, 77.2, 78.0, 78.09, 100.0])
     K = usfd_wear_rate(x)
-    assert np.allclose(K, [0.0, 26.5, 53.0, 55.0, 55.0, 55.0, 55.0, 61.9 * 78.09 - 4778.7, 61.9 * 100 - 4778.7], atol=1e-9)
+    assert np.allclose(
+        K, [0.0, 26.5, 53.0, 55.0, 55.0, 55.0, 55.0, 61.9 * 78.09 - 4778.7, 61.9 * 100 - 4778.7], atol=1e-9
+    )
     dense = usfd_wear_rate(np.linspace(0, 200, 20001))
     assert np.all(np.diff(dense) >= -1e-12)  # non-decreasing: the K3 discontinuity is removed
     # 55 µg/(m·mm²) over 1 km: 55 g/mm²·1e-3 = 0.055 g/mm² = 55 kg/m² → 55/7850 m = 7.0 mm
@@ -117,15 +120,15 @@ def test_usfd_wear_function():
 
 def _synthetic_run(T=12.0, fs=500.0, V=50.0):
     """A stored run with known signals: wheelset 1 right wheel on the tread (Q 60 kN, Y 6 kN, creep forces
-    Fx 1 kN at ξ 1e-3, Fy 2 kN at η 2e-3), left wheel also on the flange from 5 s on (second patch at −30 mm, its Q, Y left
+    Fx 1 kN at ξ 1e-3, Fy 2 kN at η 2e-3), left wheel also on the flange from 5 s on (second patch at −30 mm,
+    its Q, Y left
     zero so that the filtered Q and Y stay steady);
     other wheelsets at Q0; floor: 4 Hz sinusoids of 1 m/s² (ax, ay) and 0.5 m/s² (az)."""
     from wpfts.vehicle.simulate import StoredRun
 
     n = int(T * fs)
     t = np.arange(n) / fs
-    c = {k: np.zeros((n, 4, 2, 2)) for k in ("N", "Fx", "Fy", "Mz", "xi", "eta", "spin", "s_wheel", "a", "b",
-                                             "Q", "Y")}
+    c = {k: np.zeros((n, 4, 2, 2)) for k in ("N", "Fx", "Fy", "Mz", "xi", "eta", "spin", "s_wheel", "a", "b", "Q", "Y")}
     c["N"][:, :, :, 0] = c["Q"][:, :, :, 0] = 54e3
     c["a"][:, :, :, 0] = c["b"][:, :, :, 0] = 6e-3
     c["Q"][:, 0, 0, 0] = c["N"][:, 0, 0, 0] = 60e3
@@ -138,8 +141,15 @@ def _synthetic_run(T=12.0, fs=500.0, V=50.0):
     c["s_wheel"][fl, 0, 1, 1] = -0.030
     c["a"][fl, 0, 1, 1] = c["b"][fl, 0, 1, 1] = 2e-3
     a = np.sin(2 * np.pi * 4.0 * t)[:, None] * np.ones(3)
-    data = {"time/t": t, "time/s": V * t, "wheelsets/y_rel": np.tile(np.sin(t)[:, None] * 1e-3, (1, 4)),
-            "floor/ax": a, "floor/ay": a, "floor/az": 0.5 * a, **{f"contact/{k}": v for k, v in c.items()}}
+    data = {
+        "time/t": t,
+        "time/s": V * t,
+        "wheelsets/y_rel": np.tile(np.sin(t)[:, None] * 1e-3, (1, 4)),
+        "floor/ax": a,
+        "floor/ay": a,
+        "floor/az": 0.5 * a,
+        **{f"contact/{k}": v for k, v in c.items()},
+    }
     return StoredRun(data, {"output_hz": fs, "status": "ok"})
 
 

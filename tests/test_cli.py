@@ -38,8 +38,9 @@ def test_installed_entry_point_help():
 
 
 def _short_config(tmp_path):
-    import yaml
     from pathlib import Path
+
+    import yaml
 
     cfg = yaml.safe_load((Path(__file__).parents[1] / "config" / "test.yaml").read_text())
     cfg["vehicle"]["length_km"] = 0.6
@@ -74,15 +75,31 @@ def test_simulate_and_evaluate(tmp_path, capsys):
 
 def test_creep_exact_table_and_batch(tmp_path, capsys):
     """``wpfts creep`` with the exact theory and the table, negative creepages as typed, and the batch mode."""
-    args = ["creep", "--a", "6e-3", "--b", "4e-3", "--normal", "8e4", "--xi", "1e-3", "--eta", "-1e-3", "--phi", "-0.5",
-            "--json"]
+    args = [
+        "creep",
+        "--a",
+        "6e-3",
+        "--b",
+        "4e-3",
+        "--normal",
+        "8e4",
+        "--xi",
+        "1e-3",
+        "--eta",
+        "-1e-3",
+        "--phi",
+        "-0.5",
+        "--json",
+    ]
     assert main(args + ["--model", "exact", "--nx", "40", "--ny", "40"]) == 0
     ex = json.loads(capsys.readouterr().out)
     assert main(args + ["--model", "table"]) == 0
     tb = json.loads(capsys.readouterr().out)
     assert ex["Fx"] < 0 < ex["Fy"] and abs(tb["Fy"] - ex["Fy"]) < 0.03 * 0.3 * 8e4
     cases = tmp_path / "cases.csv"
-    cases.write_text("a_m,b_m,N_N,xi,eta,phi_per_m,mu\n6e-3,4e-3,8e4,1e-3,-1e-3,-0.5,0.3\n5e-3,5e-3,6e4,0,2e-3,1.5,0.2\n")
+    cases.write_text(
+        "a_m,b_m,N_N,xi,eta,phi_per_m,mu\n6e-3,4e-3,8e4,1e-3,-1e-3,-0.5,0.3\n5e-3,5e-3,6e4,0,2e-3,1.5,0.2\n"
+    )
     out = tmp_path / "forces.csv"
     assert main(["creep", "--model", "table", "--cases", str(cases), "--out", str(out)]) == 0
     import pandas as pd

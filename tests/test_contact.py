@@ -12,8 +12,9 @@ G, NU, MU = 82e9, 0.28, 0.3
 
 
 # ------------------------------------------------------------------------------------------- Hertz
-@pytest.mark.parametrize("theta,m,n", [(30, 2.731, 0.493), (60, 1.486, 0.717), (10, 6.6115, 0.3110),
-                                       (45, 1.9265, 0.6038), (90, 1.0, 1.0)])
+@pytest.mark.parametrize(
+    "theta,m,n", [(30, 2.731, 0.493), (60, 1.486, 0.717), (10, 6.6115, 0.3110), (45, 1.9265, 0.6038), (90, 1.0, 1.0)]
+)
 def test_hertz_coefficients_classical_table(theta, m, n):
     # classical Hertz tables (e.g. Johnson, Contact Mechanics; shared/reference/vehicle_contact.md §2.1)
     mm, nn = hertz_mn(np.radians(theta))
@@ -174,11 +175,18 @@ def test_vectorised_equals_scalar():
         assert r.Fx[k] == creep_forces("fastsim", 5e-3, 4e-3, 5e4, x, 1e-4, 0.05).Fx[0]
 
 
-@pytest.mark.parametrize("kw,match", [
-    (dict(a=0.0), "a must be positive"), (dict(b=-1e-3), "b must be positive"), (dict(N=0.0), "N must be positive"),
-    (dict(mu=0.0), "mu must be positive"), (dict(xi=float("nan")), "xi holds NaN"),
-    (dict(phi=float("inf")), "phi holds NaN"), (dict(model="carter"), "unknown"),
-])
+@pytest.mark.parametrize(
+    "kw,match",
+    [
+        (dict(a=0.0), "a must be positive"),
+        (dict(b=-1e-3), "b must be positive"),
+        (dict(N=0.0), "N must be positive"),
+        (dict(mu=0.0), "mu must be positive"),
+        (dict(xi=float("nan")), "xi holds NaN"),
+        (dict(phi=float("inf")), "phi holds NaN"),
+        (dict(model="carter"), "unknown"),
+    ],
+)
 def test_bad_input(kw, match):
     args = dict(model="fastsim", a=5e-3, b=4e-3, N=5e4, xi=1e-3, eta=0.0, phi=0.0)
     mu = kw.pop("mu", 0.3)
@@ -199,11 +207,52 @@ def test_cli_creep_json(capsys):
 
     from wpfts.cli import main
 
-    assert main(["creep", "--a", "0.005", "--b", "0.004", "--normal", "50000", "--xi", "0.001", "--eta", "0",
-                 "--phi", "0", "--model", "polach", "--json"]) == 0
+    assert (
+        main(
+            [
+                "creep",
+                "--a",
+                "0.005",
+                "--b",
+                "0.004",
+                "--normal",
+                "50000",
+                "--xi",
+                "0.001",
+                "--eta",
+                "0",
+                "--phi",
+                "0",
+                "--model",
+                "polach",
+                "--json",
+            ]
+        )
+        == 0
+    )
     out = json.loads(capsys.readouterr().out)
     ref = creep_forces("polach", 5e-3, 4e-3, 5e4, 1e-3, 0, 0)
     assert set(out) == {"Fx", "Fy", "Mz"} and out["Fx"] == pytest.approx(ref.Fx[0])
-    assert main(["creep", "--a", "-1", "--b", "0.004", "--normal", "5e4", "--xi", "0", "--eta", "0", "--phi", "0",
-                 "--model", "fastsim"]) == 2
+    assert (
+        main(
+            [
+                "creep",
+                "--a",
+                "-1",
+                "--b",
+                "0.004",
+                "--normal",
+                "5e4",
+                "--xi",
+                "0",
+                "--eta",
+                "0",
+                "--phi",
+                "0",
+                "--model",
+                "fastsim",
+            ]
+        )
+        == 2
+    )
     assert "a must be positive" in capsys.readouterr().err

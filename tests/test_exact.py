@@ -98,8 +98,7 @@ def _random_cases(n, seed):
     c = rng.uniform(3e-3, 7e-3, n)
     a, b = c * np.sqrt(ab), c / np.sqrt(ab)
     full = MU * 3 * N / (2 * np.pi * a * b) / G * 1.5
-    return (a, b, N, rng.uniform(-1.5, 1.5, n) * full, rng.uniform(-1.5, 1.5, n) * full,
-            rng.uniform(-2.0, 2.0, n))
+    return (a, b, N, rng.uniform(-1.5, 1.5, n) * full, rng.uniform(-1.5, 1.5, n) * full, rng.uniform(-2.0, 2.0, n))
 
 
 def test_tabulated_law_reproduces_the_exact_theory():
@@ -125,8 +124,13 @@ def test_table_file_and_settings_are_checked(tmp_path):
     from wpfts.contact import table as T
 
     bad = tmp_path / "creep_table.npz"
-    np.savez(bad, version=np.array("wpfts-creep-table-0"), values=np.zeros((2, 2, 2, 2, 3)),
-             spec_keys=np.array(list(T.SPEC)), spec_values=np.array([str(v) for v in T.SPEC.values()]))
+    np.savez(
+        bad,
+        version=np.array("wpfts-creep-table-0"),
+        values=np.zeros((2, 2, 2, 2, 3)),
+        spec_keys=np.array(list(T.SPEC)),
+        spec_values=np.array([str(v) for v in T.SPEC.values()]),
+    )
     with pytest.raises(InputError, match="does not match the generator"):
         T.load_table(bad)
     with pytest.raises(InputError, match="cannot be read"):

@@ -79,8 +79,11 @@ def test_track_receptance_peaks_at_the_two_dof_cut_on_frequencies():
     # with the damping scaled down 100 times, the point receptance above a sleeper peaks where the rail and
     # sleepers move in phase (full-track resonance) and in antiphase (rail on the pads), within 3 %
     par = load_track()
-    light = replace(par, pad={k: (v[0], v[1] / 100) for k, v in par.pad.items()},
-                    ballast={k: (v[0], v[1] / 100) for k, v in par.ballast.items()})
+    light = replace(
+        par,
+        pad={k: (v[0], v[1] / 100) for k, v in par.pad.items()},
+        ballast={k: (v[0], v[1] / 100) for k, v in par.ballast.items()},
+    )
     fe = track_plane(light, "vertical", 40.0)
     x0 = fe.x[fe.sleeper_nodes[fe.sleeper_nodes.size // 2]]
     f = np.arange(20.0, 700.0, 0.5)
@@ -123,8 +126,8 @@ def test_track_bad_input():
 
 
 # ------------------------------------------------------------------------------------------ coupled run
-from wpfts.flexible.coupled import RDSettings, RigidFlexibleRun, circumferential_wear, radial_deviation  # noqa: E402
 from wpfts.dynamics import layout as FK  # noqa: E402
+from wpfts.flexible.coupled import RDSettings, RigidFlexibleRun, circumferential_wear, radial_deviation  # noqa: E402
 from wpfts.flexible.oor import OOR, read_oor  # noqa: E402
 
 
@@ -133,8 +136,14 @@ def rigid():
     from wpfts.profiles import wheel_profile
     from wpfts.vehicle.run import vehicle_on_rails
 
-    tp = {"rail": "60E2", "cant": "1:40", "gauge_mm": 1435.0, "gauge_depth_mm": 14.0, "flange_back_mm": 1360.0,
-          "r0_mm": 460.0}
+    tp = {
+        "rail": "60E2",
+        "cant": "1:40",
+        "gauge_mm": 1435.0,
+        "gauge_depth_mm": 14.0,
+        "flange_back_mm": 1360.0,
+        "r0_mm": 460.0,
+    }
     return vehicle_on_rails(wheel_profile("S1002", 1e-4), tp, {}, {})
 
 

@@ -188,19 +188,38 @@ def test_h5_round_trip(tmp_path, s1002_60e1):
 
 
 # ----------------------------------------------------------------------------- EN 15302:2008 cases
-CASES = {1: ("A", "A", 0.46, 0.46), 2: ("B", "B", 0.46, 0.46), 3: ("H", "H", 0.46, 0.46), 4: ("I", "I", 0.46, 0.46),
-         5: ("A", "A", 0.46, 0.459), 6: ("B", "B", 0.46, 0.459), 7: ("H", "H", 0.46, 0.459),
-         8: ("I", "I", 0.46, 0.459), 9: ("A", "B", 0.46, 0.46)}
-RANGES = {1: (-68, 68), 2: (-68, 68), 3: (-68, 68), 4: (-71, 71), 5: (-68, 68), 6: (-69, 68), 7: (-68, 67),
-          8: (-71, 70), 9: (-68, 68)}
+CASES = {
+    1: ("A", "A", 0.46, 0.46),
+    2: ("B", "B", 0.46, 0.46),
+    3: ("H", "H", 0.46, 0.46),
+    4: ("I", "I", 0.46, 0.46),
+    5: ("A", "A", 0.46, 0.459),
+    6: ("B", "B", 0.46, 0.459),
+    7: ("H", "H", 0.46, 0.459),
+    8: ("I", "I", 0.46, 0.459),
+    9: ("A", "B", 0.46, 0.46),
+}
+RANGES = {
+    1: (-68, 68),
+    2: (-68, 68),
+    3: (-68, 68),
+    4: (-71, 71),
+    5: (-68, 68),
+    6: (-69, 68),
+    7: (-68, 67),
+    8: (-71, 70),
+    9: (-68, 68),
+}
 
 
 @pytest.fixture(scope="module")
 def en_tables():
     rail = place_rail_at_origin(rail_profile("EN15302_railA"), 0.75, "1:20")
     y = np.round(np.arange(-90, 91) * 1e-4, 12)  # ±9 mm: wide enough for the 7.5 mm amplitude orbits
-    return {e: contact_table(Wheelset(en_wheel(R), en_wheel(L), 1.360, r0r, r0l), rail, rail, y=y, roll=False)
-            for e, (R, L, r0r, r0l) in CASES.items()}
+    return {
+        e: contact_table(Wheelset(en_wheel(R), en_wheel(L), 1.360, r0r, r0l), rail, rail, y=y, roll=False)
+        for e, (R, L, r0r, r0l) in CASES.items()
+    }
 
 
 @pytest.mark.parametrize("case", list(CASES))

@@ -54,8 +54,11 @@ def _check(golden, name, value):
     assert value.shape == ref.shape, f"{name}: shape {value.shape} != golden {ref.shape}"
     if np.array_equal(value, ref, equal_nan=True):
         return
-    scale = np.maximum(np.abs(ref).reshape(ref.shape[0], -1).max(axis=0), 1e-300) if ref.ndim > 1 else \
-        np.maximum(np.abs(ref).max(), 1e-300)
+    scale = (
+        np.maximum(np.abs(ref).reshape(ref.shape[0], -1).max(axis=0), 1e-300)
+        if ref.ndim > 1
+        else np.maximum(np.abs(ref).max(), 1e-300)
+    )
     diff = np.abs(value - ref).reshape(ref.shape[0], -1) if ref.ndim > 1 else np.abs(value - ref)
     worst = float(np.nanmax(diff / scale))
     assert worst <= TOL, f"{name}: column-scaled difference {worst:.3g} > {TOL:g}"
@@ -75,8 +78,9 @@ def track_sim(cfg):
     tc = cfg["track"]
     lay = design_layout(tc["curves"], tc["straight_m"], tc["transitions"], tc["directions"])
     irr, _ = configured_irregularities(tc["irregularities"], lay.length, cfg["seeds"]["irregularities"])
-    return lambda: prepare_track_run(wheel_profile("S1002", 1e-4), track_params(cfg), tc, irr, cfg["contact"],
-                                     cfg["vehicle"], cfg["geometry"])
+    return lambda: prepare_track_run(
+        wheel_profile("S1002", 1e-4), track_params(cfg), tc, irr, cfg["contact"], cfg["vehicle"], cfg["geometry"]
+    )
 
 
 def test_rigid_right_hand_side(track_sim, golden):
@@ -100,15 +104,17 @@ def test_track_run_600_m(track_sim, golden):
 
 
 def test_critical_speed(cfg, golden):
-    model, wrt, settings = vehicle_on_rails(wheel_profile("S1002", 1e-4), track_params(cfg), cfg["contact"],
-                                            cfg["vehicle"], cfg["geometry"])
+    model, wrt, settings = vehicle_on_rails(
+        wheel_profile("S1002", 1e-4), track_params(cfg), cfg["contact"], cfg["vehicle"], cfg["geometry"]
+    )
     res = critical_speed(model, wrt, CriticalSpeedSettings.from_config(cfg["critical_speed"]), settings)
     _check(golden, "vcr", [res.vcr_kmh, res.frequency_Hz])
 
 
 def test_radial_deviation(cfg, golden):
-    rf = prepare_rd_run(wheel_profile("S1002", 1e-4), track_params(cfg), cfg["contact"], cfg["vehicle"],
-                        cfg["geometry"], cfg["rd"])
+    rf = prepare_rd_run(
+        wheel_profile("S1002", 1e-4), track_params(cfg), cfg["contact"], cfg["vehicle"], cfg["geometry"], cfg["rd"]
+    )
     x = rf.state + _perturbed(rf.n_state, rf.n_state // 2, 3) * 1e-2
     dx, st, rec = rf.derivative(x, 0.01, record=True)
     assert st == 0

@@ -73,7 +73,7 @@ def test_faces_are_cut_with_a_warning(data_dir):
 def test_a_profile_that_doubles_back_much_is_refused(tmp_path):
     x = np.linspace(0, 130, 521)
     y = -0.05 * (x - 70)
-    y[x < 30] += 25 * np.exp(-((x[x < 30] - 15) / 8) ** 2)
+    y[x < 30] += 25 * np.exp(-(((x[x < 30] - 15) / 8) ** 2))
     x2 = x.copy()
     k = np.flatnonzero((x > 80) & (x < 86))
     x2[k] = x2[k][::-1]  # 6 mm of the tread listed backwards
@@ -94,7 +94,7 @@ def test_bad_wheel_files_are_named(tmp_path):
         read_profile(g)
     m = tmp_path / "metres.whl"  # a profile in metres: the taping line at 70 is outside it
     x = np.linspace(0, 0.13, 200)
-    m.write_text("ColumnDef=X,Y\n\n" + "\n".join(f"{a} {0.01 * np.exp(-((a - 0.015) / 0.008) ** 2)}" for a in x))
+    m.write_text("ColumnDef=X,Y\n\n" + "\n".join(f"{a} {0.01 * np.exp(-(((a - 0.015) / 0.008) ** 2))}" for a in x))
     with pytest.raises(InputError, match=r"metres\.whl.*taping line X = 70 mm .* outside"):
         read_profile(m)
 
@@ -193,7 +193,11 @@ def test_family_names():
     assert parse_family_name("S1002-h30-e30.5-6.7") == (30.0, 30.5, 6.7)
     assert parse_family_name("S1002/h28/e32.5/6.7%") == (28.0, 32.5, 6.7)
     assert parse_family_name("S1002") is None
-    for bad, key in (("S1002-h27-e32.5-6.7", "h = 27"), ("S1002-h30-e33-6.7", "e = 33"), ("S1002-h30-e30-20", "slope = 20")):
+    for bad, key in (
+        ("S1002-h27-e32.5-6.7", "h = 27"),
+        ("S1002-h30-e33-6.7", "e = 33"),
+        ("S1002-h30-e30-20", "slope = 20"),
+    ):
         with pytest.raises(InputError, match=rf"'{bad}': {key} is outside"):
             wheel_profile(bad)
     assert wheel_profile("S1002-h30-e30.5-6.7").name == "S1002-h30-e30.5-6.7"

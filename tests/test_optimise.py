@@ -8,8 +8,14 @@ from wpfts.errors import InputError
 from wpfts.optimise.design import latin_hypercube_design
 from wpfts.optimise.pso import pso, recommend
 from wpfts.optimise.rbf import fit_rbf
-from wpfts.optimise.weights import (OBJECTIVES, adaptive_weights, normalised, parse_weight_list, weight_vector,
-                                    weighted_objective)
+from wpfts.optimise.weights import (
+    OBJECTIVES,
+    adaptive_weights,
+    normalised,
+    parse_weight_list,
+    weight_vector,
+    weighted_objective,
+)
 
 BOUNDS = {"alpha1": [0.95, 1.05], "alpha2": [0.98, 1.02]}
 
@@ -83,8 +89,7 @@ def test_batched_leave_one_out_equals_refitting_without_each_sample():
     y = np.cos(4 * X[:, 0]) + X[:, 1] ** 2
     for k, p in ((0.7, 1), (2.0, 4), (5.6, 8)):
         lams = (1e-6, 1e-4, 1e-2)
-        assert np.allclose(_loo_rmse_batched(X, y, k, p, lams), [_loo_rmse(X, y, k, p, lam) for lam in lams],
-                           rtol=1e-6)
+        assert np.allclose(_loo_rmse_batched(X, y, k, p, lams), [_loo_rmse(X, y, k, p, lam) for lam in lams], rtol=1e-6)
 
 
 def test_rbf_needs_enough_samples():
@@ -138,7 +143,9 @@ def test_recommend_on_an_objective_table(tmp_path, capsys):
     t = synthetic_table()
     res = recommend_profiles(t, {"wt": 25, "vcr": 50}, BOUNDS, seed=2)
     best = res["recommendations"][0]
-    assert best["alpha1"] == pytest.approx(0.95 + 0.03, abs=2e-3) and best["alpha2"] == pytest.approx(0.98 + 0.024, abs=1e-3)
+    assert best["alpha1"] == pytest.approx(0.95 + 0.03, abs=2e-3) and best["alpha2"] == pytest.approx(
+        0.98 + 0.024, abs=1e-3
+    )
     assert best["predicted"]["vcr"] == pytest.approx(400.0, abs=1.0)
     f = tmp_path / "objectives.csv"
     t.to_csv(f, index=False)
@@ -154,8 +161,13 @@ def test_recommend_on_an_objective_table(tmp_path, capsys):
 
 def test_an_objective_not_computed_may_be_left_out_only_with_zero_weight():
     rng = np.random.default_rng(3)
-    t = pd.DataFrame({"alpha1": rng.uniform(size=12), "alpha2": rng.uniform(size=12),
-                      **{c: rng.uniform(1, 2, 12) for c in OBJECTIVES if c != "RD"}})
+    t = pd.DataFrame(
+        {
+            "alpha1": rng.uniform(size=12),
+            "alpha2": rng.uniform(size=12),
+            **{c: rng.uniform(1, 2, 12) for c in OBJECTIVES if c != "RD"},
+        }
+    )
     o, det = weighted_objective(t, {"fde": 50, "vcr": 50})
     assert "RD" not in det["objectives"] and o.shape == (12,)
     full = t.assign(RD=rng.uniform(1, 2, 12))
@@ -178,8 +190,10 @@ def test_recommendations_stay_in_the_feasible_region():
     assert best["alpha1"] <= 0.95 + 0.1 * 0.2 + 1e-3 and best["alpha1"] == pytest.approx(0.97, abs=2e-3)
     assert cut["constraints"] == ["Sd_mm in [22.0, 33.0]"]
     t["Sd_mm"] = 40.0  # nowhere feasible: no recommendation
-    assert recommend_profiles(t, {"wt": 1}, BOUNDS, seed=2, en15313_limits={"Sd_mm": [22.0, 33.0]})[
-        "recommendations"] == []
+    assert (
+        recommend_profiles(t, {"wt": 1}, BOUNDS, seed=2, en15313_limits={"Sd_mm": [22.0, 33.0]})["recommendations"]
+        == []
+    )
 
 
 def test_pareto_front_of_two_conflicting_objectives():
@@ -231,7 +245,12 @@ def test_named_weights_on_the_command_line():
     assert parse_weight_list("wt=25,wf=25,CCI=50") == {"wt": 25.0, "wf": 25.0, "CCI": 50.0}
     assert parse_weight_list("w=100") == {"w": 100.0}
     assert parse_weight_list("25,25,0,0,0,0,0,0,0,50,0")["CCI"] == 50.0
-    for bad, msg in (("wt=a", "not name=number"), ("foo=1", "unknown objective"), ("w=1,wt=1", "replaces wt"),
-                     ("wt=0", "all weights are zero"), ("1,2", "11")):
+    for bad, msg in (
+        ("wt=a", "not name=number"),
+        ("foo=1", "unknown objective"),
+        ("w=1,wt=1", "replaces wt"),
+        ("wt=0", "all weights are zero"),
+        ("1,2", "11"),
+    ):
         with pytest.raises(InputError, match=msg):
             parse_weight_list(bad)

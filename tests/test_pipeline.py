@@ -13,7 +13,6 @@ import h5py
 import pandas as pd
 import pytest
 import yaml
-
 from _testcfg import changed_config
 
 from wpfts.profiles import s1002, write_profile
@@ -28,8 +27,16 @@ GEOMETRY = ("results/test/profiles/summary.csv", "results/test/geometry/conicity
 #: the optimisation's jobs when the objective table changes (7 weight cases; the recommended profiles' own
 #: jobs come after the checkpoint, so a dry run does not list them)
 # wear_comparison takes the recommendations after the checkpoint, as the report does
-OPTIMISATION = {"surrogates": 1, "recommend": 7, "recommendations": 1, "verification": 1, "pareto": 1, "report": 1,
-                "wear_comparison": 1, "run_config": 1}
+OPTIMISATION = {
+    "surrogates": 1,
+    "recommend": 7,
+    "recommendations": 1,
+    "verification": 1,
+    "pareto": 1,
+    "report": 1,
+    "wear_comparison": 1,
+    "run_config": 1,
+}
 
 
 def smk(workdir, *args, check=True):
@@ -72,7 +79,16 @@ def test_lint(tmp_path):
 
 
 def test_snakefmt():
-    r = subprocess.run([str(BIN / "snakefmt"), "--check", "Snakefile", "rules"], cwd=REPO, capture_output=True, text=True)
+    r = subprocess.run(
+        [str(BIN / "snakefmt"), "--check", "Snakefile", "rules"], cwd=REPO, capture_output=True, text=True
+    )
+    assert r.returncode == 0, r.stdout + r.stderr
+
+
+@pytest.mark.parametrize("args", (["check", "."], ["format", "--check", "."]), ids=("ruff-lint", "ruff-format"))
+def test_ruff(args):
+    """The Python code passes ruff's lint and is ruff-formatted (settings in pyproject.toml)."""
+    r = subprocess.run([str(BIN / "ruff"), *args], cwd=REPO, capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
 
 
@@ -99,16 +115,32 @@ def test_run_outputs(test_run):
     for f in ("summary.csv", "summary.parquet", "overlay.png", "rsft_steps.png"):
         assert (res / "profiles" / f).stat().st_size > 0
     assert not list(res.rglob("*.part*")), "a temporary file was left behind"
-    for f in ("conicity.csv", "conicity_curves.parquet", "conicity.png", "contact_lines_baseline.png",
-              "rail_comparison.csv", "rail_comparison.png", "baseline.h5", "s0.h5", "cci_baseline.png"):
+    for f in (
+        "conicity.csv",
+        "conicity_curves.parquet",
+        "conicity.png",
+        "contact_lines_baseline.png",
+        "rail_comparison.csv",
+        "rail_comparison.png",
+        "baseline.h5",
+        "s0.h5",
+        "cci_baseline.png",
+    ):
         assert (res / "geometry" / f).stat().st_size > 0
     for f in ("irregularities.h5", "irregularities.png", "layout.csv", "layout.png"):
         assert (res / "track" / f).stat().st_size > 0
     con = pd.read_csv(res / "geometry" / "conicity.csv", comment="#")
     assert list(con.pid) == ["baseline"] + [f"s{i}" for i in range(10)] and con.conicity_3mm.notna().all()
     assert (con.CCI_gauss_per_mm > 0).all()
-    for rule in ("design", "baseline_profile", "profile_summary", "rsft_figure", "conicity_summary", "rail_comparison",
-                 "track"):
+    for rule in (
+        "design",
+        "baseline_profile",
+        "profile_summary",
+        "rsft_figure",
+        "conicity_summary",
+        "rail_comparison",
+        "track",
+    ):
         assert (wd / "logs" / "test" / f"{rule}.log").is_file()
         assert (wd / "benchmarks" / "test" / f"{rule}.tsv").is_file()
     table = pd.read_parquet(res / "objectives" / "table.parquet")
@@ -146,14 +178,23 @@ def test_run_outputs(test_run):
     assert "Long-term wear of the baseline and the recommendations" in html  # the paper's Fig. 14 comparison
     # every recommendation on a design bound is flagged
     b = yaml.safe_load(cfg.read_text())["design"]["bounds"]
-    edge = [r.rid for r in ver.itertuples() if any(abs(getattr(r, k) - v) <= 1e-3 * (b[k][1] - b[k][0])
-                                                   for k in ("alpha1", "alpha2") for v in b[k])]
+    edge = [
+        r.rid
+        for r in ver.itertuples()
+        if any(abs(getattr(r, k) - v) <= 1e-3 * (b[k][1] - b[k][0]) for k in ("alpha1", "alpha2") for v in b[k])
+    ]
     assert ("On a design bound" in html) == bool(edge)
     for rid in edge:
         assert rid in html.split("On a design bound", 1)[1].split("</p>", 1)[0]
     assert (res / "objectives" / "table.csv").stat().st_size > 0
-    for sub, f in (("track", "baseline.png"), ("track", "s0_ydist.csv"), ("cci", "s1.png"), ("stability", "s2.png"),
-                   ("rd", "s3.png"), ("rd", "baseline_oor.csv")):
+    for sub, f in (
+        ("track", "baseline.png"),
+        ("track", "s0_ydist.csv"),
+        ("cci", "s1.png"),
+        ("stability", "s2.png"),
+        ("rd", "s3.png"),
+        ("rd", "baseline_oor.csv"),
+    ):
         assert (res / "objectives" / sub / f).stat().st_size > 0
     for pid in ("baseline", "s0"):
         assert (wd / "results" / "test" / "runs" / f"{pid}.png").is_file()
@@ -169,22 +210,33 @@ def test_report_in_a_headless_browser(test_run):
     """report.html in real headless Chromium: no console errors, every figure decoded, the tables there."""
     if not (CHROMIUM.is_file() and CHROMEDRIVER.is_file()):
         pytest.skip("no Chromium here: install Debian's chromium and chromium-driver (.ci/run does) to run this test")
-    webdriver = pytest.importorskip("selenium.webdriver", reason="selenium is in the test extras: pip install -e '.[test]'")
+    webdriver = pytest.importorskip(
+        "selenium.webdriver", reason="selenium is in the test extras: pip install -e '.[test]'"
+    )
     from selenium.webdriver.chrome.service import Service
 
     wd, _ = test_run
     opts = webdriver.ChromeOptions()
     opts.binary_location = str(CHROMIUM)
-    for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-              "--disable-background-networking", "--disable-component-update", "--disable-sync",
-              f"--user-data-dir={wd / 'chromium-profile'}"):
+    for a in (
+        "--headless=new",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--disable-quic",
+        "--no-first-run",
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--disable-sync",
+        f"--user-data-dir={wd / 'chromium-profile'}",
+    ):
         opts.add_argument(a)
     opts.set_capability("goog:loggingPrefs", {"browser": "ALL"})
     driver = webdriver.Chrome(service=Service(str(CHROMEDRIVER)), options=opts)
     try:
         driver.get((wd / "results" / "test" / "report.html").resolve().as_uri())
         images = driver.execute_script(
-            "return Array.from(document.images).map(i => [i.complete, i.naturalWidth, i.naturalHeight]);")
+            "return Array.from(document.images).map(i => [i.complete, i.naturalWidth, i.naturalHeight]);"
+        )
         tables = driver.execute_script("return document.querySelectorAll('table.t').length;")
         title = driver.title
         errors = [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
@@ -229,8 +281,15 @@ def test_track_change_reruns_track_and_runs_only(test_run):
     wd, _ = test_run
     cfg = write_config(wd, **{"seeds.irregularities": 8})
     # the optimisation re-runs on the new objectives (the recommended profiles' runs after its checkpoint)
-    assert planned(wd, cfg) == {"track": 1, "track_run": 11, "track_objectives": 11, "cci": 11, "objective_table": 1,
-                                **OPTIMISATION, "all": 1}
+    assert planned(wd, cfg) == {
+        "track": 1,
+        "track_run": 11,
+        "track_objectives": 11,
+        "cci": 11,
+        "objective_table": 1,
+        **OPTIMISATION,
+        "all": 1,
+    }
 
 
 def test_critical_speed_change_reruns_no_track_run(test_run):
@@ -255,8 +314,16 @@ def test_weight_change_reruns_no_sample_simulation(test_run):
     # only the optimisation of the changed case (and, after the checkpoint, a recommendation that moved)
     wd, _ = test_run
     cfg = write_config(wd, **{"weights.cases.total_wear": {"w": 100, "fde": 10}})
-    assert planned(wd, cfg) == {"recommend": 1, "recommendations": 1, "verification": 1, "pareto": 1, "report": 1,
-                                "wear_comparison": 1, "run_config": 1, "all": 1}
+    assert planned(wd, cfg) == {
+        "recommend": 1,
+        "recommendations": 1,
+        "verification": 1,
+        "pareto": 1,
+        "report": 1,
+        "wear_comparison": 1,
+        "run_config": 1,
+        "all": 1,
+    }
 
 
 def test_configfile_replaces_the_weight_cases_whole(test_run):
@@ -283,12 +350,15 @@ def _planned_after_edit(wd, cfg, path):
         path.write_bytes(original)
 
 
-@pytest.mark.parametrize("key,rules", [
-    ("vehicle", {"track_run", "track_objectives", "critical_speed", "rd"}),
-    ("wheelset", {"rd"}),
-    ("flexible_track", {"rd"}),
-    ("oor", {"rd"}),
-])
+@pytest.mark.parametrize(
+    "key,rules",
+    [
+        ("vehicle", {"track_run", "track_objectives", "critical_speed", "rd"}),
+        ("wheelset", {"rd"}),
+        ("flexible_track", {"rd"}),
+        ("oor", {"rd"}),
+    ],
+)
 def test_data_file_edit_reruns_its_rules(test_run, key, rules):
     """Each data file a job reads is an input of its rules: editing it re-runs exactly those (on every profile)
     and what follows from their results, never the profiles, the geometry or the track."""
@@ -321,9 +391,13 @@ def test_run_files_not_kept_change_no_objective(test_run, tmp_path):
     table is the same, value for value, as with every run kept (the fixture's); the default keeps the
     baseline's (and the recommendations') runs only."""
     wd, _ = test_run
-    assert planned(tmp_path, write_config(tmp_path, **{"vehicle.keep_runs": "baseline"}), "results/test/objectives/table.csv"
-                   ) == {**planned(tmp_path, write_config(tmp_path), "results/test/objectives/table.csv"),
-                         "track_run": 1, "track_run_temp": 10}
+    assert planned(
+        tmp_path, write_config(tmp_path, **{"vehicle.keep_runs": "baseline"}), "results/test/objectives/table.csv"
+    ) == {
+        **planned(tmp_path, write_config(tmp_path), "results/test/objectives/table.csv"),
+        "track_run": 1,
+        "track_run_temp": 10,
+    }
     cfg = write_config(tmp_path, **{"vehicle.keep_runs": "none"})
     smk(tmp_path, "--cores", "2", "results/test/objectives/table.csv", "--configfile", str(cfg))
     runs = tmp_path / "results" / "test" / "runs"
@@ -347,22 +421,35 @@ def test_killed_run_resumes(test_run, tmp_path):
     mine = tmp_path / "test.yaml"
     shutil.copy(cfg, mine)
     where = ["--snakefile", str(REPO / "Snakefile"), "--directory", str(tmp_path)]
-    p = subprocess.Popen([str(BIN / "snakemake"), *where, "--cores", "2", "--configfile", str(mine)], cwd=tmp_path,
-                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    p = subprocess.Popen(
+        [str(BIN / "snakemake"), *where, "--cores", "2", "--configfile", str(mine)],
+        cwd=tmp_path,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
     time.sleep(delay)
     killed = p.poll() is None
     os.killpg(p.pid, signal.SIGKILL)
     p.wait()
-    r = subprocess.run([sys.executable, "-m", "wpfts.resume", *where, "--cores", "2", "--configfile", str(mine)],
-                       cwd=tmp_path, capture_output=True, text=True)
+    r = subprocess.run(
+        [sys.executable, "-m", "wpfts.resume", *where, "--cores", "2", "--configfile", str(mine)],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0, f"killed after {delay:.0f} s (still running: {killed}):\n{r.stdout}\n{r.stderr}"
     for rel in ("objectives/table.csv", "optimisation/recommendations.csv", "optimisation/verification.csv"):
         a, b = wd / "results" / "test" / rel, tmp_path / "results" / "test" / rel
         if a.exists():
             ta, tb = (pd.read_csv(f, comment="#") for f in (a, b))
             wall = [c for c in ta.columns if "wall_time" in c]  # how long a job took: the one column that differs
-            pd.testing.assert_frame_equal(ta.drop(columns=wall), tb.drop(columns=wall), check_exact=True,
-                                          obj=f"{rel} after a kill at {delay:.0f} s")
+            pd.testing.assert_frame_equal(
+                ta.drop(columns=wall),
+                tb.drop(columns=wall),
+                check_exact=True,
+                obj=f"{rel} after a kill at {delay:.0f} s",
+            )
     assert not list((tmp_path / "results").rglob(".*.part*"))
 
 
@@ -414,7 +501,15 @@ def test_one_design_row_reruns_one_sample(tmp_path):
 
 def test_interrupted_run_continues(tmp_path):
     cfg = write_config(tmp_path)
-    smk(tmp_path, "results/test/profiles/s0.csv", "results/test/profiles/s1.csv", "--cores", "1", "--configfile", str(cfg))
+    smk(
+        tmp_path,
+        "results/test/profiles/s0.csv",
+        "results/test/profiles/s1.csv",
+        "--cores",
+        "1",
+        "--configfile",
+        str(cfg),
+    )
     jobs = planned(tmp_path, cfg, *GEOMETRY)
     assert jobs.get("profile") == 8  # s2 … s9 only
     smk(tmp_path, "--cores", "2", *GEOMETRY, "--configfile", str(cfg))

@@ -5,13 +5,26 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from wpfts.profiles import flange_dimensions, read_profile, s1002
 from wpfts.profiles import en13715 as s1002_mod
+from wpfts.profiles import flange_dimensions, read_profile, s1002
 from wpfts.profiles.en13715 import s1002_z_mm
 
 # (y, z) in mm from profiles.md §1.3, given to 5 decimals
-VALUES = [(-70, 9.51926), (-55, 28.00000), (-37.5, 10.00000), (-32.5, 5.06153), (-10, 0.52276), (-5, 0.21067),
-          (0, 0.0), (5, -0.13231), (10, -0.20840), (20, -0.31176), (30, -0.64623), (40, -1.30234), (60, -2.63568)]
+VALUES = [
+    (-70, 9.51926),
+    (-55, 28.00000),
+    (-37.5, 10.00000),
+    (-32.5, 5.06153),
+    (-10, 0.52276),
+    (-5, 0.21067),
+    (0, 0.0),
+    (5, -0.13231),
+    (10, -0.20840),
+    (20, -0.31176),
+    (30, -0.64623),
+    (40, -1.30234),
+    (60, -2.63568),
+]
 
 
 @pytest.mark.parametrize("y,z", VALUES)
@@ -33,8 +46,15 @@ def test_manchester_benchmark_file(data_dir):
 
 
 def test_continuity_at_breakpoints():
-    for yb in (s1002_mod.Y_H1, s1002_mod.Y_G1, s1002_mod.Y_F1, s1002_mod.Y_E1, s1002_mod.Y_D1, s1002_mod.Y_C1,
-               s1002_mod.Y_B1):
+    for yb in (
+        s1002_mod.Y_H1,
+        s1002_mod.Y_G1,
+        s1002_mod.Y_F1,
+        s1002_mod.Y_E1,
+        s1002_mod.Y_D1,
+        s1002_mod.Y_C1,
+        s1002_mod.Y_B1,
+    ):
         h = 1e-7
         jump = s1002_z_mm(yb + h) - s1002_z_mm(yb - h)
         # one-sided slopes, each from points on its own side only

@@ -4,14 +4,21 @@ constant-speed runs, its edge cases, and the quasi-linear analysis against Kling
 import numpy as np
 import pytest
 
-from wpfts.assess.stability import (CriticalSpeedSettings, confirm_critical_speed, constant_speed_check,
-                                    critical_speed, hilbert_envelope, least_damped, limit_cycle,
-                                    linear_critical_speed)
+from wpfts.assess.stability import (
+    CriticalSpeedSettings,
+    confirm_critical_speed,
+    constant_speed_check,
+    critical_speed,
+    hilbert_envelope,
+    least_damped,
+    limit_cycle,
+    linear_critical_speed,
+)
+from wpfts.dynamics import layout as K
 from wpfts.errors import InputError
 from wpfts.geometry.conicity import harmonic
 from wpfts.geometry.layout import track_geometry
 from wpfts.profiles import wheel_profile
-from wpfts.dynamics import layout as K
 from wpfts.vehicle.contact_table import wheel_rail_table
 from wpfts.vehicle.model import single_wheelset, vehicle_model
 from wpfts.vehicle.simulate import RunSettings

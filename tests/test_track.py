@@ -5,8 +5,14 @@ import pytest
 import yaml
 
 from wpfts.errors import InputError
-from wpfts.track.irregularities import (COMPONENTS, band_rms, read_irregularities, spectrum, synthesise,
-                                        write_irregularities_csv)
+from wpfts.track.irregularities import (
+    COMPONENTS,
+    band_rms,
+    read_irregularities,
+    spectrum,
+    synthesise,
+    write_irregularities_csv,
+)
 from wpfts.track.layout import design_layout
 
 CFG = yaml.safe_load(open(__import__("pathlib").Path(__file__).parents[1] / "config" / "config.yaml"))
@@ -22,8 +28,10 @@ def test_table1_layout_lengths():
 
 
 def test_ramps_and_directions():
-    curves = [{"radius_m": 5000, "transition_m": 360, "circular_m": 600, "superelevation_mm": 120},
-              {"radius_m": 8000, "transition_m": 340, "circular_m": 100, "superelevation_mm": 120}]
+    curves = [
+        {"radius_m": 5000, "transition_m": 360, "circular_m": 600, "superelevation_mm": 120},
+        {"radius_m": 8000, "transition_m": 340, "circular_m": 100, "superelevation_mm": 120},
+    ]
     lay = design_layout(curves, 700.0)
     tr = lay.segments[1]
     assert tr.kind == "transition" and tr.length == 180.0
@@ -112,8 +120,10 @@ def test_file_round_trip_and_errors(tmp_path):
     with pytest.raises(InputError, match="not uniform"):
         read_irregularities(gap)
     metres = tmp_path / "m.csv"
-    metres.write_text("s_m,y_left_mm,y_right_mm,z_left_mm,z_right_mm\n" +
-                      "\n".join(f"{k * 0.25},{1e-4},{-1e-4},{2e-4},{0}" for k in range(50)))
+    metres.write_text(
+        "s_m,y_left_mm,y_right_mm,z_left_mm,z_right_mm\n"
+        + "\n".join(f"{k * 0.25},{1e-4},{-1e-4},{2e-4},{0}" for k in range(50))
+    )
     with pytest.raises(InputError, match="looks like it holds metres"):
         read_irregularities(metres)
     bad = tmp_path / "b.csv"

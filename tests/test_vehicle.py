@@ -5,13 +5,13 @@ import numpy as np
 import pytest
 
 from wpfts.assess.track_run import track_objectives
+from wpfts.dynamics import layout as K
 from wpfts.errors import InputError
 from wpfts.geometry.conicity import harmonic
 from wpfts.geometry.layout import track_geometry
 from wpfts.profiles import wheel_profile
 from wpfts.track.irregularities import synthesise
 from wpfts.track.layout import Segment, TrackLayout, design_layout
-from wpfts.dynamics import layout as K
 from wpfts.vehicle.contact_table import wheel_rail_table
 from wpfts.vehicle.model import single_wheelset, vehicle_model
 from wpfts.vehicle.parameters import G_ACC, derived_quantities, load_vehicle
@@ -78,7 +78,7 @@ def test_kinematic_wavelength_of_a_free_wheelset(free_wheelset_run):
     b0 = 0.5 * (wrt.ctab[wrt.y.size // 2, 0, 0, K.CT_ARM] + wrt.ctab[wrt.y.size // 2, 1, 0, K.CT_ARM])
     checked = 0
     for i in range(cross.size - 1):
-        amp = 0.5 * np.ptp(y[cross[i]:cross[i + 1]])
+        amp = 0.5 * np.ptp(y[cross[i] : cross[i + 1]])
         if amp < 5e-4:
             break
         lam = float(harmonic(wrt.y, _dr(wrt), [amp])[0])
@@ -123,8 +123,11 @@ def _dr(wrt):
 
 
 def _curve_run(model, wrt, speed, radius=3000.0, cant_mm=100.0):
-    lay = design_layout([{"radius_m": radius, "transition_m": 300.0, "circular_m": 800.0,
-                          "superelevation_mm": cant_mm}], 200.0, directions=["right"])
+    lay = design_layout(
+        [{"radius_m": radius, "transition_m": 300.0, "circular_m": 800.0, "superelevation_mm": cant_mm}],
+        200.0,
+        directions=["right"],
+    )
     sim = Simulation(model, wrt, track_arrays(lay, None), speed)
     res = sim.run()
     # steady circular part: every body inside the circle
@@ -136,8 +139,9 @@ def _curve_run(model, wrt, speed, radius=3000.0, cant_mm=100.0):
 
 def test_balance_speed_and_cant_deficiency(model, wrt):
     R, h = 3000.0, 0.1
-    lay = design_layout([{"radius_m": R, "transition_m": 300.0, "circular_m": 800.0, "superelevation_mm": 100.0}],
-                        200.0)
+    lay = design_layout(
+        [{"radius_m": R, "transition_m": 300.0, "circular_m": 800.0, "superelevation_mm": 100.0}], 200.0
+    )
     Vb = lay.balance_speed(R, h)
     M = _total_mass(model)
     P0 = M * G_ACC / 4
@@ -210,8 +214,9 @@ def test_carbody_eigenfrequencies_lie_in_the_suspension_ranges(model, wrt):
 
 
 def test_frictional_power_never_negative_and_outputs_written(model, wrt, tmp_path):
-    lay = design_layout([{"radius_m": 2500.0, "transition_m": 200.0, "circular_m": 300.0,
-                          "superelevation_mm": 60.0}], 300.0)
+    lay = design_layout(
+        [{"radius_m": 2500.0, "transition_m": 200.0, "circular_m": 300.0, "superelevation_mm": 60.0}], 300.0
+    )
     irr = synthesise("tbt3352", lay.length, 0.25, (2.0, 200.0), seed=3)
     sim = Simulation(model, wrt, track_arrays(lay, irr), V200)
     res = sim.run()
@@ -243,8 +248,9 @@ def test_objectives_independent_of_the_default_step(model, wrt):
     """The paper's kind of curve (R 5000 m, 120 mm cant, TB/T 3352 irregularities, 200 km/h: tread contact
     only): the default step (0.5 ms) and half of it give the same EN objectives within 0.5 % (measured:
     < 0.03 %)."""
-    lay = design_layout([{"radius_m": 5000.0, "transition_m": 360.0, "circular_m": 600.0,
-                          "superelevation_mm": 120.0}], 200.0)
+    lay = design_layout(
+        [{"radius_m": 5000.0, "transition_m": 360.0, "circular_m": 600.0, "superelevation_mm": 120.0}], 200.0
+    )
     irr = synthesise("tbt3352", lay.length, 0.25, (2.0, 200.0), seed=5)
     out = []
     for dt in (RunSettings().dt, RunSettings().dt / 2):
@@ -264,15 +270,18 @@ def test_flange_contact_results_independent_of_the_finer_step(model, wrt):
     (docs/model.md §15): with the default (tabulated exact) creep law 0.125 ms and half of it agree within
     1 % on these run measures (measured ≤ 0.4 %; 0.25 ms against 0.125 ms: the one flange impact's peak Q
     differs by 9 %, everything else within 0.4 %)."""
-    lay = design_layout([{"radius_m": 2500.0, "transition_m": 200.0, "circular_m": 200.0,
-                          "superelevation_mm": 60.0}], 200.0)
+    lay = design_layout(
+        [{"radius_m": 2500.0, "transition_m": 200.0, "circular_m": 200.0, "superelevation_mm": 60.0}], 200.0
+    )
     irr = synthesise("tbt3352", lay.length, 0.25, (2.0, 200.0), seed=5)
     out = []
     for dt in (1.25e-4, 6.25e-5):
         sim = Simulation(model, wrt, track_arrays(lay, irr), V200, settings=RunSettings(dt=dt))
         res = sim.run()
         Q = res.contact("Q")[:, 0].sum(-1)
-        out.append((np.std(res.y_rel[:, 0]), Q.max(), res.contact("Tgamma")[:, 0].sum(), np.std(res.floor_acc[:, 1, 1])))
+        out.append(
+            (np.std(res.y_rel[:, 0]), Q.max(), res.contact("Tgamma")[:, 0].sum(), np.std(res.floor_acc[:, 1, 1]))
+        )
     a, b = np.array(out)
     assert np.all(np.abs(a / b - 1) < 0.01)  # stated tolerance: 1 % on these run measures
 
@@ -292,8 +301,9 @@ def test_step_too_large_for_the_creep_forces_is_refused(model, wrt):
     with pytest.raises(InputError, match=r"vehicle\.dt_s = 0\.001 s is too large"):
         slow.run(10.0)
     # a decelerating run is checked at the lowest speed it reaches
-    dec = Simulation(model, wrt, track_arrays(None, None, 3000.0), 1.5 * v_limit, accel=-1.0,
-                     settings=RunSettings(dt=1e-3))
+    dec = Simulation(
+        model, wrt, track_arrays(None, None, 3000.0), 1.5 * v_limit, accel=-1.0, settings=RunSettings(dt=1e-3)
+    )
     with pytest.raises(InputError, match="too large for a run down to"):
         dec.run(duration=25.0)
     dec.run(duration=1.0)  # still above the limit: runs
@@ -324,7 +334,11 @@ def test_polach_2005_sets_from_config(model, wrt):
     user = {"kA": 0.8, "kS": 0.3, "mu0": 0.4, "A": 0.5, "B": 0.3}
     sim = Simulation(model, wrt, track, V200, settings=RunSettings(creep_model="polach", polach_extension=user))
     assert sim.law.mu == 0.4 and list(sim.law.polach) == [0.8, 0.3, 0.4, 0.5, 0.3]
-    for bad, msg in (({**user, "A": 2.0}, "0 < A <= 1"), ({"kA": 1.0}, "exactly the keys"), ("moist", "one of dry, wet")):
+    for bad, msg in (
+        ({**user, "A": 2.0}, "0 < A <= 1"),
+        ({"kA": 1.0}, "exactly the keys"),
+        ("moist", "one of dry, wet"),
+    ):
         with pytest.raises(InputError, match=msg):
             RunSettings(creep_model="polach", polach_extension=bad).check()
     with pytest.raises(InputError, match="only with contact.creep_model polach"):

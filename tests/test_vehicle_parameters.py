@@ -23,7 +23,7 @@ def test_manchester_vehicle_static_quantities():
 def test_missing_or_bad_value_is_named(tmp_path):
     text = DEFAULT_FILE.read_text()
     f = tmp_path / "v.yaml"
-    f.write_text(text.replace("  kz: [430.0e3, V2, \"A, B\"]\n", ""))
+    f.write_text(text.replace('  kz: [430.0e3, V2, "A, B"]\n', ""))
     with pytest.raises(InputError, match="missing value 'secondary.kz'"):
         load_vehicle(f)
     f.write_text(text.replace("[1813.0, V2", "[-1813.0, V2"))

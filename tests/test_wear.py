@@ -25,8 +25,23 @@ H = 2.75e9
 
 def _patch(N=50e3, xi=0.05, eta=0.0, phi=0.0, a=6e-3, b=4e-3, V=50.0, sigma=0.05, ds=1.0, r=0.46, sign=1.0):
     row = np.zeros(A.NPW)
-    row[[A.PW_WHEEL, A.PW_A, A.PW_B, A.PW_N, A.PW_XI, A.PW_ETA, A.PW_PHI, A.PW_SIGN, A.PW_SIGMA, A.PW_DS, A.PW_V,
-         A.PW_MU, A.PW_R]] = (0, a, b, N, xi, eta, phi, sign, sigma, ds, V, 0.3, r)
+    row[
+        [
+            A.PW_WHEEL,
+            A.PW_A,
+            A.PW_B,
+            A.PW_N,
+            A.PW_XI,
+            A.PW_ETA,
+            A.PW_PHI,
+            A.PW_SIGN,
+            A.PW_SIGMA,
+            A.PW_DS,
+            A.PW_V,
+            A.PW_MU,
+            A.PW_R,
+        ]
+    ] = (0, a, b, N, xi, eta, phi, sign, sigma, ds, V, 0.3, r)
     return row[None, :]
 
 
@@ -58,8 +73,12 @@ def test_worn_area_times_circumference_is_the_worn_mass():
     """The depth spread on the profile, integrated across it and around the circumference 2πr, times the
     density, is the mass the cells removed (Jendel's map, partial slip with spin): within 1 %."""
     law = A.WearLaw()
-    rows = np.vstack([_patch(xi=x, eta=e, phi=p, ds=d) for x, e, p, d in
-                      ((1e-3, 5e-4, 0.1, 0.5), (3e-3, -1e-3, -0.3, 0.25), (2e-2, 0.0, 0.05, 0.25))])
+    rows = np.vstack(
+        [
+            _patch(xi=x, eta=e, phi=p, ds=d)
+            for x, e, p, d in ((1e-3, 5e-4, 0.1, 0.5), (3e-3, -1e-3, -0.3, 0.25), (2e-2, 0.0, 0.05, 0.25))
+        ]
+    )
     depth, vol = _wear(rows, law)
     mass_cells = vol * STEEL_DENSITY
     mass_profile = depth.sum() * 1e-4 * 2 * np.pi * 0.46 * STEEL_DENSITY
@@ -81,7 +100,7 @@ def test_left_wheel_strip_goes_the_other_way():
     left, _ = _wear(_patch(xi=1e-3, phi=0.4, sign=-1.0), A.WearLaw())
     c = int(round(0.05 / 1e-4))
     assert not np.allclose(right, left)
-    assert np.allclose(right[c - 60:c + 61], left[c - 60:c + 61][::-1], rtol=1e-9, atol=1e-18)
+    assert np.allclose(right[c - 60 : c + 61], left[c - 60 : c + 61][::-1], rtol=1e-9, atol=1e-18)
 
 
 def test_smoothing_keeps_the_worn_area():
@@ -111,9 +130,13 @@ def test_hollow_wear_raises_the_conicity():
 
 
 def test_settings_reject_bad_input():
-    for kw, word in (({"threshold_mm": 0.0}, "threshold_mm"), ({"threshold_mm": -1}, "threshold_mm"),
-                     ({"total_km": 0.0}, "total_km"), ({"wheels": "front"}, "wheels"),
-                     ({"save_km": (2e5,)}, "save_km")):
+    for kw, word in (
+        ({"threshold_mm": 0.0}, "threshold_mm"),
+        ({"threshold_mm": -1}, "threshold_mm"),
+        ({"total_km": 0.0}, "total_km"),
+        ({"wheels": "front"}, "wheels"),
+        ({"save_km": (2e5,)}, "save_km"),
+    ):
         with pytest.raises(InputError, match=word):
             WearSettings(**kw)
     with pytest.raises(InputError, match="wear.law"):
@@ -121,9 +144,11 @@ def test_settings_reject_bad_input():
 
 
 def test_reprofiling_mileage():
-    rows = [{"km": 0, "Sh_mm": 28.0, "Sd_mm": 32.5, "qR_mm": 10.0, "conicity_3mm": 0.1},
-            {"km": 1000, "Sh_mm": 30.0, "Sd_mm": 32.0, "qR_mm": 9.0, "conicity_3mm": 0.2},
-            {"km": 2000, "Sh_mm": 38.0, "Sd_mm": 31.0, "qR_mm": 8.0, "conicity_3mm": 0.3}]
+    rows = [
+        {"km": 0, "Sh_mm": 28.0, "Sd_mm": 32.5, "qR_mm": 10.0, "conicity_3mm": 0.1},
+        {"km": 1000, "Sh_mm": 30.0, "Sd_mm": 32.0, "qR_mm": 9.0, "conicity_3mm": 0.2},
+        {"km": 2000, "Sh_mm": 38.0, "Sd_mm": 31.0, "qR_mm": 8.0, "conicity_3mm": 0.3},
+    ]
     lim = {"Sh_mm": [27.5, 36.0], "Sd_mm": [22.0, 33.0], "qR_mm": [6.5, None]}
     assert reprofiling(rows, lim, None) == {"reprofiling_km": 1750.0, "reprofiling_reason": "Sh limit 27.5…36.0 mm"}
     assert reprofiling(rows, lim, 0.25)["reprofiling_km"] == pytest.approx(1500.0)
@@ -175,23 +200,49 @@ def test_loop_keeps_the_steps_done_when_a_run_fails(short_track):
         return simulate(profile) if len(calls) < 3 else Failed()
 
     seen = []
-    h = wear_evolution(wheel_profile("S1002", 1e-4), flaky, _measure,
-                       WearSettings(total_km=1e5, threshold_mm=0.1, save_km=(1e5,)), r0=0.46, mu=0.3,
-                       on_step=lambda hist: seen.append(len(hist.rows)), log=lambda m: None)
+    h = wear_evolution(
+        wheel_profile("S1002", 1e-4),
+        flaky,
+        _measure,
+        WearSettings(total_km=1e5, threshold_mm=0.1, save_km=(1e5,)),
+        r0=0.46,
+        mu=0.3,
+        on_step=lambda hist: seen.append(len(hist.rows)),
+        log=lambda m: None,
+    )
     assert h.status == "run derailed" and len(h.rows) == 3 and seen == [1, 2]
     assert h.rows[-1]["run_status"] == "derailed" and 1e-4 < h.depth.max() <= 2e-4 + 1e-12  # two steps of 0.1 mm
 
 
 def test_cli_wear(tmp_path, repo):
     out = tmp_path / "w"
-    r = subprocess.run([sys.executable, "-m", "wpfts.cli", "wear", "--config", str(repo / "config" / "test.yaml"),
-                        "--km", "1500", "--out", str(out)], capture_output=True, text=True, cwd=tmp_path)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "wpfts.cli",
+            "wear",
+            "--config",
+            str(repo / "config" / "test.yaml"),
+            "--km",
+            "1500",
+            "--out",
+            str(out),
+        ],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+    )
     assert r.returncode == 0, r.stderr
     doc = json.loads((out / "summary.json").read_text())
     for k in ("km", "max_depth_mm", "Sh_mm", "Sd_mm", "qR_mm", "conicity_3mm"):
         assert len(doc[k]) == doc["steps"] + 1
     assert doc["km"][-1] == pytest.approx(1500.0) and doc["reprofiling_km"] is None and doc["wall_time_s"] > 0
     assert (out / "worn.csv").exists() and (out / "worn.prw").exists() and (out / "evolution.parquet").exists()
-    bad = subprocess.run([sys.executable, "-m", "wpfts.cli", "wear", "--threshold", "0", "--out", str(out)],
-                         capture_output=True, text=True, cwd=tmp_path)
+    bad = subprocess.run(
+        [sys.executable, "-m", "wpfts.cli", "wear", "--threshold", "0", "--out", str(out)],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+    )
     assert bad.returncode != 0 and "--threshold 0.0: must be > 0" in bad.stderr

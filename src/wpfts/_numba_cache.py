@@ -34,7 +34,8 @@ def configure(root: Path, version: str) -> str | None:
     if os.environ.get("NUMBA_CACHE_DIR"):
         return None
     base = os.environ.get("WPFTS_NUMBA_CACHE") or os.path.join(
-        os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"), "wpfts", "numba")
+        os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"), "wpfts", "numba"
+    )
     path = os.path.join(base, f"{version}-{source_hash(root)}")
     os.environ["NUMBA_CACHE_DIR"] = path  # for numba imported later, here and in child processes
     if "numba" in sys.modules:  # numba read its configuration already: the locator reads this at decoration

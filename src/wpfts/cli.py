@@ -25,8 +25,10 @@ class Progress:
         self._clock = time.perf_counter
         self.t0 = self._clock()
         if not _numba_cache_present():
-            self("first run from this installation: numba compiles the kernels now (about a minute; cached "
-                 "for later runs)")
+            self(
+                "first run from this installation: numba compiles the kernels now (about a minute; cached "
+                "for later runs)"
+            )
 
     def __call__(self, message: str) -> None:
         print(f"[{self._clock() - self.t0:7.1f} s] {message}", file=sys.stderr, flush=True)
@@ -63,8 +65,10 @@ def _cmd_profile(args) -> int:
     prof = rsft(base, args.alpha1, args.alpha2, step=args.step_mm * 1e-3, name=args.name)
     write_profile(prof, args.out)
     dims = flange_dimensions(prof).as_mm()
-    print(f"wrote {args.out}: {prof.name}, {prof.y.size} points; "
-          f"Sh = {dims['Sh_mm']:.3f} mm, Sd = {dims['Sd_mm']:.3f} mm, qR = {dims['qR_mm']:.3f} mm")
+    print(
+        f"wrote {args.out}: {prof.name}, {prof.y.size} points; "
+        f"Sh = {dims['Sh_mm']:.3f} mm, Sd = {dims['Sd_mm']:.3f} mm, qR = {dims['qR_mm']:.3f} mm"
+    )
     return 0
 
 
@@ -87,21 +91,33 @@ def _geometry(args):
     from wpfts.geometry.layout import track_geometry
     from wpfts.profiles import wheel_profile
 
-    return track_geometry(wheel_profile(args.wheel), args.rail, args.cant, args.gauge, args.gauge_depth,
-                          args.flange_back, args.r0)
+    return track_geometry(
+        wheel_profile(args.wheel), args.rail, args.cant, args.gauge, args.gauge_depth, args.flange_back, args.r0
+    )
 
 
 #: columns of `wpfts geometry`: (name, table key, factor to the file unit)
 GEOMETRY_COLUMNS = [
-    ("y_mm", "y", 1e3), ("dr_mm", "dr", 1e3), ("roll_rad", "roll", 1.0), ("z_mm", "z", 1e3),
-    ("yc_wheel_right_mm", "s_right", 1e3), ("yc_wheel_left_mm", "s_left", 1e3),
-    ("yc_rail_right_mm", "y_rail_right", 1e3), ("yc_rail_left_mm", "y_rail_left", 1e3),
-    ("r_right_mm", "r_right", 1e3), ("r_left_mm", "r_left", 1e3),
-    ("tan_gamma_right", "tan_gamma_right", 1.0), ("tan_gamma_left", "tan_gamma_left", 1.0),
-    ("k_wheel_lat_right_1pm", "k_wheel_lat_right", 1.0), ("k_rail_lat_right_1pm", "k_rail_lat_right", 1.0),
-    ("k_wheel_lat_left_1pm", "k_wheel_lat_left", 1.0), ("k_rail_lat_left_1pm", "k_rail_lat_left", 1.0),
-    ("gap2_right_mm", "gap2_right", 1e3), ("yc2_wheel_right_mm", "s2_right", 1e3),
-    ("gap2_left_mm", "gap2_left", 1e3), ("yc2_wheel_left_mm", "s2_left", 1e3),
+    ("y_mm", "y", 1e3),
+    ("dr_mm", "dr", 1e3),
+    ("roll_rad", "roll", 1.0),
+    ("z_mm", "z", 1e3),
+    ("yc_wheel_right_mm", "s_right", 1e3),
+    ("yc_wheel_left_mm", "s_left", 1e3),
+    ("yc_rail_right_mm", "y_rail_right", 1e3),
+    ("yc_rail_left_mm", "y_rail_left", 1e3),
+    ("r_right_mm", "r_right", 1e3),
+    ("r_left_mm", "r_left", 1e3),
+    ("tan_gamma_right", "tan_gamma_right", 1.0),
+    ("tan_gamma_left", "tan_gamma_left", 1.0),
+    ("k_wheel_lat_right_1pm", "k_wheel_lat_right", 1.0),
+    ("k_rail_lat_right_1pm", "k_rail_lat_right", 1.0),
+    ("k_wheel_lat_left_1pm", "k_wheel_lat_left", 1.0),
+    ("k_rail_lat_left_1pm", "k_rail_lat_left", 1.0),
+    ("gap2_right_mm", "gap2_right", 1e3),
+    ("yc2_wheel_right_mm", "s2_right", 1e3),
+    ("gap2_left_mm", "gap2_left", 1e3),
+    ("yc2_wheel_left_mm", "s2_left", 1e3),
 ]
 
 
@@ -120,10 +136,12 @@ def _cmd_geometry(args) -> int:
     geo = _geometry(args)
     t = geo.table(y=_range_mm(args), roll=not args.no_roll)
     df = pd.DataFrame({name: np.asarray(t[key]) * f for name, key, f in GEOMETRY_COLUMNS})
-    header = (f"wpfts contact table: wheel {args.wheel} on rail {args.rail}, cant {args.cant}, gauge {args.gauge} mm "
-              f"at {args.gauge_depth} mm, flange-back {args.flange_back} mm, r0 {args.r0} mm, "
-              f"{'no roll' if args.no_roll else 'with roll'}\ny > 0 towards the right rail; dr = r_right - r_left; "
-              "yc_wheel: contact on the wheel (EN 13715 y); gap2: secondary gap minimum (empty if none)")
+    header = (
+        f"wpfts contact table: wheel {args.wheel} on rail {args.rail}, cant {args.cant}, gauge {args.gauge} mm "
+        f"at {args.gauge_depth} mm, flange-back {args.flange_back} mm, r0 {args.r0} mm, "
+        f"{'no roll' if args.no_roll else 'with roll'}\ny > 0 towards the right rail; dr = r_right - r_left; "
+        "yc_wheel: contact on the wheel (EN 13715 y); gap2: secondary gap minimum (empty if none)"
+    )
     write_csv_table(df, args.out, header=header)
     print(f"wrote {args.out}: {len(df)} positions, dr(+3 mm) = {np.interp(3e-3, t.y, t['dr']) * 1e3:.4f} mm")
     return 0
@@ -145,14 +163,18 @@ def _cmd_conicity(args) -> int:
     if args.json:
         print(json.dumps(out))
         return 0
-    print(f"equivalent conicity (EN 15302), wheel {args.wheel} on {args.rail} {args.cant}, gauge {args.gauge} mm, "
-          f"flange-back {args.flange_back} mm{', no roll' if args.no_roll else ''}")
+    print(
+        f"equivalent conicity (EN 15302), wheel {args.wheel} on {args.rail} {args.cant}, gauge {args.gauge} mm, "
+        f"flange-back {args.flange_back} mm{', no roll' if args.no_roll else ''}"
+    )
     print(f"{'amplitude_mm':>12} {'annex_b':>9} {'harmonic':>9} {'regression':>10}")
     fmt = lambda v: f"{v:9.4f}" if v is not None else f"{'-':>9}"  # noqa: E731
     for k, a in enumerate(amp):
         print(f"{a:12.1f} {fmt(out['annex_b'][k])} {fmt(out['harmonic'][k])} {fmt(out['regression'][k]):>10}")
-    print(f"nominal (3 mm): {out['nominal_3mm']:.4f}; nonlinearity parameter: "
-          f"{out['nonlinearity_parameter_per_mm']:.4f} 1/mm")
+    print(
+        f"nominal (3 mm): {out['nominal_3mm']:.4f}; nonlinearity parameter: "
+        f"{out['nonlinearity_parameter_per_mm']:.4f} 1/mm"
+    )
     return 0
 
 
@@ -167,8 +189,23 @@ def _creep_one(model, args, a, b, N, xi, eta, phi, mu, G, nu):
     if model == "exact":
         r = exact_rolling(a, b, N, xi, eta, phi, mu=mu, G=G, nu=nu, grid=(args.nx or 50, args.ny or 50))
         return r.Fx, r.Fy, r.Mz
-    r = creep_forces(model, a, b, N, xi, eta, phi, mu=mu, G=G, nu=nu, V=args.speed, nx=args.nx or 20,
-                     ny=args.ny or 20, bound=args.bound, polach_extension=args.polach_2005)
+    r = creep_forces(
+        model,
+        a,
+        b,
+        N,
+        xi,
+        eta,
+        phi,
+        mu=mu,
+        G=G,
+        nu=nu,
+        V=args.speed,
+        nx=args.nx or 20,
+        ny=args.ny or 20,
+        bound=args.bound,
+        polach_extension=args.polach_2005,
+    )
     return float(r.Fx[0]), float(r.Fy[0]), float(r.Mz[0])
 
 
@@ -186,8 +223,10 @@ def _creep_cases(args) -> int:
         raise InputError(f"creep --cases '{args.cases}': cannot be read ({e})") from e
     missing = [c for c in CREEP_CASE_COLUMNS if c not in cases.columns]
     if missing:
-        raise InputError(f"creep --cases '{args.cases}': missing column(s) {', '.join(missing)} (needs "
-                         f"{', '.join(CREEP_CASE_COLUMNS)}; optional mu, G_Pa, nu)")
+        raise InputError(
+            f"creep --cases '{args.cases}': missing column(s) {', '.join(missing)} (needs "
+            f"{', '.join(CREEP_CASE_COLUMNS)}; optional mu, G_Pa, nu)"
+        )
     rows = []
     for k, r in cases.iterrows():
         mu = float(r["mu"]) if "mu" in cases.columns else args.mu
@@ -213,8 +252,9 @@ def _cmd_creep(args) -> int:
     need = [k for k in ("a", "b", "normal", "xi", "eta", "phi") if getattr(args, k) is None]
     if need:
         raise InputError(f"creep: give --{', --'.join(need)} (or a batch with --cases IN.csv --out OUT.csv)")
-    Fx, Fy, Mz = _creep_one(args.model, args, args.a, args.b, args.normal, args.xi, args.eta, args.phi, args.mu,
-                            args.G, args.nu)
+    Fx, Fy, Mz = _creep_one(
+        args.model, args, args.a, args.b, args.normal, args.xi, args.eta, args.phi, args.mu, args.G, args.nu
+    )
     out = {"Fx": float(Fx), "Fy": float(Fy), "Mz": float(Mz)}
     if args.json:
         print(json.dumps(out))
@@ -248,7 +288,9 @@ def _cmd_recommend(args) -> int:
     if len(b) != 4:
         raise InputError(f"--bounds '{args.bounds}': four numbers a1_lo,a1_hi,a2_lo,a2_hi")
     if not (b[0] < b[1] and b[2] < b[3]):
-        raise InputError(f"--bounds '{args.bounds}': each lower bound must be below its upper bound (a1_lo < a1_hi, a2_lo < a2_hi)")
+        raise InputError(
+            f"--bounds '{args.bounds}': each lower bound must be below its upper bound (a1_lo < a1_hi, a2_lo < a2_hi)"
+        )
     limits = None
     if Path(args.config).is_file():  # the EN 15313 limits of the config bound the recommendations
         limits = read_yaml(args.config, "--config").get("profiles", {}).get("en15313_limits")
@@ -256,14 +298,18 @@ def _cmd_recommend(args) -> int:
     if args.json:
         print(json.dumps({"case": label, **{k: v for k, v in res.items() if not k.startswith("_")}}))
         return 0
-    print(f"weight case {label}: {res['samples']} samples, surrogate LOO RMSE {res['loo_rmse']:.4g}; constraints: "
-          f"{'; '.join(res['constraints']) or 'none'}")
+    print(
+        f"weight case {label}: {res['samples']} samples, surrogate LOO RMSE {res['loo_rmse']:.4g}; constraints: "
+        f"{'; '.join(res['constraints']) or 'none'}"
+    )
     if not res["recommendations"]:
         print("  no recommendation: no point of the design space is predicted feasible")
     for r in res["recommendations"]:
         pred = ", ".join(f"{k}={v:.4g}" for k, v in r["predicted"].items())
-        print(f"  region {r['region']}: alpha1 = {r['alpha1']:.5f}, alpha2 = {r['alpha2']:.5f}, "
-              f"o = {r['predicted_o']:.4g}; predicted {pred}")
+        print(
+            f"  region {r['region']}: alpha1 = {r['alpha1']:.5f}, alpha2 = {r['alpha2']:.5f}, "
+            f"o = {r['predicted_o']:.4g}; predicted {pred}"
+        )
     return 0
 
 
@@ -281,8 +327,9 @@ def _configured_inputs(args):
     wheel = wheel_profile(args.wheel, cfg.get("baseline", {}).get("step_mm", 0.1) * 1e-3)
     tc = cfg["track"]
     layout = design_layout(tc["curves"], tc["straight_m"], tc.get("transitions", "shared"), tc.get("directions"))
-    irr, _ = configured_irregularities(tc.get("irregularities", {}), layout.length,
-                                       cfg.get("seeds", {}).get("irregularities", 0))
+    irr, _ = configured_irregularities(
+        tc.get("irregularities", {}), layout.length, cfg.get("seeds", {}).get("irregularities", 0)
+    )
     vehicle = dict(cfg.get("vehicle", {}))
     if getattr(args, "length_km", None) is not None:
         vehicle["length_km"] = args.length_km
@@ -295,8 +342,9 @@ def _configured_run(args):
     from wpfts.vehicle.run import prepare_track_run
 
     cfg, wheel, irr, vehicle = _configured_inputs(args)
-    sim = prepare_track_run(wheel, cfg["track_params"], cfg["track"], irr, cfg.get("contact", {}), vehicle,
-                            cfg.get("geometry"))
+    sim = prepare_track_run(
+        wheel, cfg["track_params"], cfg["track"], irr, cfg.get("contact", {}), vehicle, cfg.get("geometry")
+    )
     return cfg, wheel, sim
 
 
@@ -315,8 +363,10 @@ def _cmd_simulate(args) -> int:
     res = sim.run()
     progress(f"track run {res.status}: {res.t[-1]:.1f} s simulated; {_rtf(res)}; writing {out}")
     write_run(res, out, attrs={"profile": wheel.name, "rail": args.rail})
-    print(f"{wheel.name} on {args.rail}: {res.status} ({res.reason}); {res.t[-1]:.1f} s simulated over "
-          f"{res.s[-1] - res.s[0]:.0f} m; wall time {res.wall_time:.1f} s; real-time factor {res.real_time_factor:.1f}")
+    print(
+        f"{wheel.name} on {args.rail}: {res.status} ({res.reason}); {res.t[-1]:.1f} s simulated over "
+        f"{res.s[-1] - res.s[0]:.0f} m; wall time {res.wall_time:.1f} s; real-time factor {res.real_time_factor:.1f}"
+    )
     return 0 if res.status == "ok" else 1
 
 
@@ -360,13 +410,18 @@ def _cmd_evaluate(args) -> int:
     extra = {}
     if res.status == "ok":
         run = res.stored()
-        tr = track_objectives(run, sim.model.wheel_load, name=f"{wheel.name} run",
-                              include_spin=cfg.get("objectives", {}).get("wear_include_spin", False))
+        tr = track_objectives(
+            run,
+            sim.model.wheel_load,
+            name=f"{wheel.name} run",
+            include_spin=cfg.get("objectives", {}).get("wear_include_spin", False),
+        )
         obj.update({k: tr[k] for k in ("wt", "wf", "fsu", "Q", "H", "fde", "eta", "Nmv")})
         extra["safety_ok"] = tr["safety_ok"]
         g = cfg.get("geometry", {})
         table = track_geometry(wheel, **cfg["track_params"]).table(
-            y=lateral_grid(g.get("range_mm", 15.0), g.get("step_mm", 0.05)), roll=g.get("roll", True))
+            y=lateral_grid(g.get("range_mm", 15.0), g.get("step_mm", 0.05)), roll=g.get("roll", True)
+        )
         c = cfg.get("cci", {})
         yc = table["s_right"] * 1e3
         centres, dens, _ = displacement_distribution(run)
@@ -381,16 +436,32 @@ def _cmd_evaluate(args) -> int:
     progress(f"critical speed {vrow['vcr']:.1f} km/h ({vrow.get('vcr_status', '')}); rigid–flexible run for RD")
     from wpfts.flexible.run import prepare_rd_run, rd_row
 
-    rd, _, _ = rd_row(prepare_rd_run(wheel, cfg["track_params"], cfg.get("contact", {}), cfg.get("vehicle", {}),
-                                     cfg.get("geometry"), cfg.get("rd", {})))
+    rd, _, _ = rd_row(
+        prepare_rd_run(
+            wheel,
+            cfg["track_params"],
+            cfg.get("contact", {}),
+            cfg.get("vehicle", {}),
+            cfg.get("geometry"),
+            cfg.get("rd", {}),
+        )
+    )
     obj["RD"] = None if rd["RD"] != rd["RD"] else rd["RD"]
     progress(f"RD {rd['rd_status']}; writing {out}")
     extra.update(rd_status=rd["rd_status"], rd_reason=rd["rd_reason"], RD_wheel=rd.get("RD_wheel"))
     status = _overall_status(status, vrow, rd, obj)
     if status != "ok":  # a run that ended early: no objective values beside its status (the workflow's rule)
         obj = {k: None for k in obj}
-    doc = {"profile": wheel.name, "rail": args.rail, "objectives": obj, "units": {k: UNITS[k] for k in obj},
-           "status": status, "reason": res.reason, "details": extra, "wall_time_s": time.perf_counter() - t0}
+    doc = {
+        "profile": wheel.name,
+        "rail": args.rail,
+        "objectives": obj,
+        "units": {k: UNITS[k] for k in obj},
+        "status": status,
+        "reason": res.reason,
+        "details": extra,
+        "wall_time_s": time.perf_counter() - t0,
+    }
     with atomic_path(out) as tmp:
         tmp.write_text(json.dumps(doc, indent=1))
     print(json.dumps(doc, indent=1))
@@ -416,15 +487,27 @@ def _cmd_wear(args) -> int:
         wear["save_km"] = [k for k in (wear.get("save_km") or []) if k <= args.km] or [args.km]
     if args.threshold is not None:
         wear["threshold_mm"] = args.threshold
-    summary = configured_wear(wheel, out, track_params=cfg["track_params"], track_cfg=cfg["track"],
-                              irregularities=irr, contact=cfg.get("contact", {}), vehicle=vehicle,
-                              geometry=cfg.get("geometry"), cci=cfg.get("cci"), wear=wear,
-                              limits=cfg.get("profiles", {}).get("en15313_limits", {}), log=print)
-    rk = summary["reprofiling_km"]
-    print(f"{wheel.name} on {args.rail}: {summary['status']}; {summary['km'][-1]:.0f} km in {summary['steps']} steps, "
-          f"max depth {summary['max_depth_mm'][-1]:.3f} mm; reprofiling "
-          f"{'at %.0f km (%s)' % (rk, summary['reprofiling_reason']) if rk is not None else summary['reprofiling_reason']}; "
-          f"{summary['wall_time_s']:.0f} s; files in {out}")
+    summary = configured_wear(
+        wheel,
+        out,
+        track_params=cfg["track_params"],
+        track_cfg=cfg["track"],
+        irregularities=irr,
+        contact=cfg.get("contact", {}),
+        vehicle=vehicle,
+        geometry=cfg.get("geometry"),
+        cci=cfg.get("cci"),
+        wear=wear,
+        limits=cfg.get("profiles", {}).get("en15313_limits", {}),
+        log=print,
+    )
+    rk, why = summary["reprofiling_km"], summary["reprofiling_reason"]
+    when = f"at {rk:.0f} km ({why})" if rk is not None else why
+    print(
+        f"{wheel.name} on {args.rail}: {summary['status']}; {summary['km'][-1]:.0f} km in {summary['steps']} steps, "
+        f"max depth {summary['max_depth_mm'][-1]:.3f} mm; reprofiling {when}; "
+        f"{summary['wall_time_s']:.0f} s; files in {out}"
+    )
     return 0 if summary["status"] == "ok" else 1
 
 
@@ -462,8 +545,11 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--version", action="version", version=f"wpfts {__version__}")
     sub = ap.add_subparsers(dest="command", metavar="COMMAND")
 
-    p = sub.add_parser("profile", help="write the RSFT profile of a baseline for (alpha1, alpha2)",
-                       description="Write the RSFT profile (Ye et al. 2021, Eqs. 1-6) of a baseline wheel profile.")
+    p = sub.add_parser(
+        "profile",
+        help="write the RSFT profile of a baseline for (alpha1, alpha2)",
+        description="Write the RSFT profile (Ye et al. 2021, Eqs. 1-6) of a baseline wheel profile.",
+    )
     p.add_argument("--baseline", default="S1002", help="named profile (S1002) or a .csv/.prw file [S1002]")
     p.add_argument("--alpha1", type=float, required=True, help="rotary-scaling factor of Eq. (2)")
     p.add_argument("--alpha2", type=float, required=True, help="lateral scaling factor of Eq. (6)")
@@ -478,8 +564,11 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--json", action="store_true", help="print JSON {profile: {Sh_mm, Sd_mm, qR_mm, y_tip_mm}}")
     d.set_defaults(func=_cmd_dimensions)
 
-    g = sub.add_parser("geometry", help="write the rigid contact table of a wheelset on a track (CSV)",
-                       description="Contact table against lateral wheelset displacement (rigid, vertical gap).")
+    g = sub.add_parser(
+        "geometry",
+        help="write the rigid contact table of a wheelset on a track (CSV)",
+        description="Contact table against lateral wheelset displacement (rigid, vertical gap).",
+    )
     _track_args(g)
     g.add_argument("--out", required=True, help="output CSV")
     g.set_defaults(func=_cmd_geometry)
@@ -489,10 +578,13 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("--json", action="store_true", help="print JSON {amplitude_mm, annex_b, harmonic, regression, ...}")
     c.set_defaults(func=_cmd_conicity)
 
-    k = sub.add_parser("creep", help="creep forces of contacts (Kalker exact or linear, FASTSIM, Polach), SI units",
-                       description="Creep forces Fx, Fy and spin moment Mz that the rail exerts on the wheel: one "
-                                   "contact from the options, or a batch from --cases IN.csv (columns "
-                                   "a_m,b_m,N_N,xi,eta,phi_per_m; optional mu,G_Pa,nu) to --out OUT.csv.")
+    k = sub.add_parser(
+        "creep",
+        help="creep forces of contacts (Kalker exact or linear, FASTSIM, Polach), SI units",
+        description="Creep forces Fx, Fy and spin moment Mz that the rail exerts on the wheel: one "
+        "contact from the options, or a batch from --cases IN.csv (columns "
+        "a_m,b_m,N_N,xi,eta,phi_per_m; optional mu,G_Pa,nu) to --out OUT.csv.",
+    )
     k.add_argument("--a", type=float, help="semi-axis along the rolling direction, m")
     k.add_argument("--b", type=float, help="lateral semi-axis, m")
     k.add_argument("--normal", type=float, help="normal force, N")
@@ -502,10 +594,13 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--mu", type=float, default=0.3, help="friction coefficient [0.3]")
     k.add_argument("--G", type=float, default=82e9, help="shear modulus, Pa [82e9]")
     k.add_argument("--nu", type=float, default=0.28, help="Poisson's ratio [0.28]")
-    k.add_argument("--model", required=True,
-                   choices=["exact", "table", "fastsim", "fastsim_modified", "polach", "kalker"],
-                   help="exact: Kalker's exact theory (steady rolling, half-space); table: its tabulated form, the "
-                        "vehicle loop's law (docs/model.md §8)")
+    k.add_argument(
+        "--model",
+        required=True,
+        choices=["exact", "table", "fastsim", "fastsim_modified", "polach", "kalker"],
+        help="exact: Kalker's exact theory (steady rolling, half-space); table: its tabulated form, the "
+        "vehicle loop's law (docs/model.md §8)",
+    )
     k.add_argument("--bound", default="parabolic", choices=["parabolic", "elliptic"], help="FASTSIM traction bound")
     k.add_argument("--nx", type=int, default=None, help="elements along x [FASTSIM 20, exact 50]")
     k.add_argument("--ny", type=int, default=None, help="strips/elements across y [FASTSIM 20, exact 50]")
@@ -516,32 +611,47 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--json", action="store_true", help='print {"Fx": ..., "Fy": ..., "Mz": ...}')
     k.set_defaults(func=_cmd_creep)
 
-    r = sub.add_parser("recommend", help="recommend (alpha1, alpha2) from an objective table and a weight vector",
-                       description="Weighted objective (Eqs. 16-18), RBF surrogate, PSO and a dense-grid check.")
+    r = sub.add_parser(
+        "recommend",
+        help="recommend (alpha1, alpha2) from an objective table and a weight vector",
+        description="Weighted objective (Eqs. 16-18), RBF surrogate, PSO and a dense-grid check.",
+    )
     r.add_argument("--table", required=True, help="objective table (.parquet or .csv): alpha1, alpha2, objectives")
     w = r.add_mutually_exclusive_group(required=True)
-    w.add_argument("--weights", help="manual weights: eleven numbers in the order wt,wf,fsu,Q,H,fde,eta,vcr,Nmv,CCI,RD "
-                                     "or named, e.g. wt=25,wf=25,CCI=50 (w = wt + wf)")
+    w.add_argument(
+        "--weights",
+        help="manual weights: eleven numbers in the order wt,wf,fsu,Q,H,fde,eta,vcr,Nmv,CCI,RD "
+        "or named, e.g. wt=25,wf=25,CCI=50 (w = wt + wf)",
+    )
     w.add_argument("--case", help="a named weight case of --config")
-    r.add_argument("--config", default="config/config.yaml",
-                   help="config with weights.cases and profiles.en15313_limits [config/config.yaml]")
+    r.add_argument(
+        "--config",
+        default="config/config.yaml",
+        help="config with weights.cases and profiles.en15313_limits [config/config.yaml]",
+    )
     r.add_argument("--bounds", default="0.95,1.05,0.98,1.02", help="a1_lo,a1_hi,a2_lo,a2_hi [paper's passenger case]")
     r.add_argument("--seed", type=int, default=12299, help="PSO seed [12299]")
     r.add_argument("--json", action="store_true", help="print the result as JSON")
     r.set_defaults(func=_cmd_recommend)
 
-    v = sub.add_parser("simulate", help="run the vehicle over the configured virtual track with one wheel profile",
-                       description="Run the rigid vehicle (both wheels W) on rail R over the track of --config at "
-                                   "its vehicle.speed_kmh; writes every channel to HDF5 and prints the wall time "
-                                   "and the real-time factor.")
+    v = sub.add_parser(
+        "simulate",
+        help="run the vehicle over the configured virtual track with one wheel profile",
+        description="Run the rigid vehicle (both wheels W) on rail R over the track of --config at "
+        "its vehicle.speed_kmh; writes every channel to HDF5 and prints the wall time "
+        "and the real-time factor.",
+    )
     _run_args(v)
     v.add_argument("--length-km", type=float, default=None, help="run only the first L km of the track")
     v.add_argument("--out", required=True, help="output HDF5 file (.h5)")
     v.set_defaults(func=_cmd_simulate)
-    w = sub.add_parser("wear", help="long-term wear of one wheel profile over the configured track (150 000 km)",
-                       description="Wear the wheel profile W step by step on rail R over the virtual track of --config "
-                                   "(section wear: Archard with Jendel's map, 0.1 mm update threshold): writes "
-                                   "DIR/summary.json, DIR/worn.csv and .prw, DIR/evolution.parquet and .csv, DIR/depth.csv.")
+    w = sub.add_parser(
+        "wear",
+        help="long-term wear of one wheel profile over the configured track (150 000 km)",
+        description="Wear the wheel profile W step by step on rail R over the virtual track of --config "
+        "(section wear: Archard with Jendel's map, 0.1 mm update threshold): writes "
+        "DIR/summary.json, DIR/worn.csv and .prw, DIR/evolution.parquet and .csv, DIR/depth.csv.",
+    )
     _run_args(w)
     w.add_argument("--km", type=float, default=None, help="total mileage, km [wear.total_km of the config]")
     w.add_argument("--threshold", type=float, default=None, help="update threshold, mm [wear.threshold_mm]")
@@ -549,16 +659,22 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument("--out", required=True, help="output directory")
     w.set_defaults(func=_cmd_wear)
 
-    e = sub.add_parser("evaluate", help="all objectives of one wheel profile (track run, critical speed, CCI) as JSON",
-                       description="Run the track run, the critical-speed run and the CCI of one profile, as the "
-                                   "workflow does for every sample, and write the objectives as JSON.")
+    e = sub.add_parser(
+        "evaluate",
+        help="all objectives of one wheel profile (track run, critical speed, CCI) as JSON",
+        description="Run the track run, the critical-speed run and the CCI of one profile, as the "
+        "workflow does for every sample, and write the objectives as JSON.",
+    )
     e.add_argument("--wheel", required=True, help="wheel profile: name (S1002) or file (.csv, .prw)")
     e.add_argument("--rail", default="60E2", help="rail: 60E1, 60E1_railA, 60E2, EN15302_railA or a file [60E2]")
     e.add_argument("--config", default="config/config.yaml", help="workflow config [config/config.yaml]")
     e.add_argument("--out", required=True, help="output JSON")
-    e.add_argument("--check-vcr", action="store_true",
-                   help="also run the constant-speed check at v_cr ± critical_speed.check_delta_kmh (as the workflow "
-                        "does for the baseline and the recommendations; about 10 s more)")
+    e.add_argument(
+        "--check-vcr",
+        action="store_true",
+        help="also run the constant-speed check at v_cr ± critical_speed.check_delta_kmh (as the workflow "
+        "does for the baseline and the recommendations; about 10 s more)",
+    )
     e.set_defaults(func=_cmd_evaluate)
     return ap
 

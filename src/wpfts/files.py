@@ -13,6 +13,7 @@ import tempfile
 from pathlib import Path
 from typing import Iterator
 
+
 def read_yaml(path: str | os.PathLike, what: str) -> dict:
     """A YAML file that must hold a mapping; :class:`InputError` naming ``what`` and the file otherwise
     (missing, unreadable, a syntax error, empty, or not a mapping)."""

@@ -27,8 +27,10 @@ def check_profiles(config: dict, design) -> None:
     step = config["baseline"]["step_mm"] * 1e-3
     base = _named("baseline.profile", lambda: wheel_profile(config["baseline"]["profile"], step))
     for sid, row in design.iterrows():
-        _named(f"baseline.profile (RSFT of sample {sid}, alpha1 {row.alpha1:g}, alpha2 {row.alpha2:g})",
-               lambda: rsft(base, float(row.alpha1), float(row.alpha2), step=step))
+        _named(
+            f"baseline.profile (RSFT of sample {sid}, alpha1 {row.alpha1:g}, alpha2 {row.alpha2:g})",
+            lambda: rsft(base, float(row.alpha1), float(row.alpha2), step=step),
+        )
 
 
 def check_rails(config: dict) -> None:
@@ -37,8 +39,10 @@ def check_rails(config: dict) -> None:
 
     params = track_params(config)
     s1002 = wheel_profile("S1002")
-    for key, rail in [("rail.profile", config["rail"]["profile"]),
-                      *(("geometry.comparison_rails", r) for r in config["geometry"]["comparison_rails"])]:
+    for key, rail in [
+        ("rail.profile", config["rail"]["profile"]),
+        *(("geometry.comparison_rails", r) for r in config["geometry"]["comparison_rails"]),
+    ]:
         _named(key, lambda: track_geometry(s1002, **{**params, "rail": rail}))
 
 
@@ -61,14 +65,17 @@ def check_track(config: dict) -> None:
     from wpfts.track.layout import design_layout
 
     tc = config["track"]
-    layout = _named("track", lambda: design_layout(tc["curves"], tc["straight_m"], tc.get("transitions", "shared"),
-                                                   tc.get("directions")))
+    layout = _named(
+        "track",
+        lambda: design_layout(tc["curves"], tc["straight_m"], tc.get("transitions", "shared"), tc.get("directions")),
+    )
     f = tc.get("irregularities", {}).get("file")
     if f:
         irr = _named("track.irregularities.file", lambda: read_irregularities(f))
         if irr.s[-1] < layout.length:
-            raise InputError(f"track.irregularities.file '{f}' covers {irr.s[-1]:.0f} m, the track is "
-                             f"{layout.length:.0f} m long")
+            raise InputError(
+                f"track.irregularities.file '{f}' covers {irr.s[-1]:.0f} m, the track is {layout.length:.0f} m long"
+            )
 
 
 def check_weights(config: dict) -> None:
@@ -91,7 +98,8 @@ def check_samples(design) -> None:
     if len(design) < MIN_SAMPLES:
         raise InputError(
             f"design: {len(design)} samples; the surrogate of the optimisation needs at least {MIN_SAMPLES} "
-            "(design.samples, or rows of design.file); ask only for earlier targets to run fewer")
+            "(design.samples, or rows of design.file); ask only for earlier targets to run fewer"
+        )
 
 
 def check_run_name(name: str) -> None:

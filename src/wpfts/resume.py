@@ -79,9 +79,11 @@ def main(argv: list[str] | None = None) -> int:
     snakemake = str(Path(sys.executable).parent / "snakemake")
     others = running_snakemake(".")
     if others:
-        print(f"wpfts resume: another Snakemake runs in this directory (pid {', '.join(map(str, others))}); "
-              "let it finish or stop it first — unlocking now would let two runs write the same files",
-              file=sys.stderr)
+        print(
+            f"wpfts resume: another Snakemake runs in this directory (pid {', '.join(map(str, others))}); "
+            "let it finish or stop it first — unlocking now would let two runs write the same files",
+            file=sys.stderr,
+        )
         return 2
     subprocess.run([snakemake, "--unlock", *args], check=True, stdout=subprocess.DEVNULL)
     parts = remove_stale_parts("results")

@@ -15,19 +15,35 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-pytestmark = [pytest.mark.cluster,
-              pytest.mark.skipif(os.environ.get("WPFTS_SLURM") != "1", reason="needs a SLURM cluster (make test-cluster)")]
+pytestmark = [
+    pytest.mark.cluster,
+    pytest.mark.skipif(os.environ.get("WPFTS_SLURM") != "1", reason="needs a SLURM cluster (make test-cluster)"),
+]
 
 REPO = Path(__file__).resolve().parents[2]
 BIN = Path(sys.executable).parent
-FAST = ["--slurm-status-command", "squeue", "--slurm-init-seconds-before-status-checks", "5",
-        "--seconds-between-status-checks", "2"]
-TABLES = ["design.csv", "profiles/summary.csv", "geometry/conicity.csv", "geometry/rail_comparison.csv",
-          "objectives/table.csv"]
+FAST = [
+    "--slurm-status-command",
+    "squeue",
+    "--slurm-init-seconds-before-status-checks",
+    "5",
+    "--seconds-between-status-checks",
+    "2",
+]
+TABLES = [
+    "design.csv",
+    "profiles/summary.csv",
+    "geometry/conicity.csv",
+    "geometry/rail_comparison.csv",
+    "objectives/table.csv",
+]
 #: up to Module II's output, every sample simulated (the optimisation after it runs locally in the pipeline
 #: tests), and the geometry summaries compared below
-TARGETS = ("results/test/objectives/table.parquet", "results/test/geometry/conicity.csv",
-           "results/test/geometry/rail_comparison.csv")
+TARGETS = (
+    "results/test/objectives/table.parquet",
+    "results/test/geometry/conicity.csv",
+    "results/test/geometry/rail_comparison.csv",
+)
 #: up to the contact geometry (the resume test)
 GEOMETRY = "results/test/geometry/conicity.csv"
 
@@ -44,8 +60,10 @@ def smk(workdir, *args, env=None, slurm=True):
     wall = time.perf_counter() - t
     out = r.stdout + r.stderr
     n = len(re.findall(r"has been submitted with SLURM jobid", out))
-    print(f"\n[cluster] {'slurm' if slurm else 'local'} run in {workdir.name}: exit {r.returncode}, "
-          f"{n} SLURM jobs submitted, wall time {wall:.1f} s")
+    print(
+        f"\n[cluster] {'slurm' if slurm else 'local'} run in {workdir.name}: exit {r.returncode}, "
+        f"{n} SLURM jobs submitted, wall time {wall:.1f} s"
+    )
     return r.returncode, out, n
 
 
@@ -77,9 +95,13 @@ def test_slurm_run_equals_local_run(tmp_path):
 def test_no_slurm_reachable_is_reported(tmp_path):
     wd = fresh(tmp_path, "unreachable")
     conf = tmp_path / "slurm_nowhere.conf"
-    conf.write_text(Path("/etc/slurm/slurm.conf").read_text().replace("(127.0.0.1)", "(127.0.0.3)")
-                    .replace("SlurmctldHost=", "SlurmctldPort=6999\nSlurmctldHost=", 1)
-                    + "\nMessageTimeout=2\n")
+    conf.write_text(
+        Path("/etc/slurm/slurm.conf")
+        .read_text()
+        .replace("(127.0.0.1)", "(127.0.0.3)")
+        .replace("SlurmctldHost=", "SlurmctldPort=6999\nSlurmctldHost=", 1)
+        + "\nMessageTimeout=2\n"
+    )
     rc, out, n = smk(wd, env={"SLURM_CONF": str(conf)})
     assert rc != 0 and n == 0
     assert re.search(r"sbatch|SLURM|slurm", out), out[-2000:]
@@ -88,8 +110,9 @@ def test_no_slurm_reachable_is_reported(tmp_path):
 def test_failed_job_then_resume(tmp_path):
     wd = fresh(tmp_path, "resume")
     # the profiles first (locally), then one of them damaged: its contact table job fails on the cluster
-    rc, out, _ = smk(wd, *[f"results/test/profiles/s{k}.csv" for k in range(10)], "results/test/profiles/baseline.csv",
-                     slurm=False)
+    rc, out, _ = smk(
+        wd, *[f"results/test/profiles/s{k}.csv" for k in range(10)], "results/test/profiles/baseline.csv", slurm=False
+    )
     assert rc == 0, out
     bad = wd / "results" / "test" / "profiles" / "s2.csv"
     bad.write_text("y_mm,z_mm\n0,0\n1,1\n")

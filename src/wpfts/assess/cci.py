@@ -39,8 +39,10 @@ def contact_movement(y_mm, yc_mm, window_mm: float = DY_WINDOW_MM):
     if y_mm.ndim != 1 or y_mm.shape != yc_mm.shape or y_mm.size < 3 or np.any(np.diff(y_mm) <= 0):
         raise InputError("CCI: the contact table needs increasing lateral displacements and one contact position each")
     if np.max(np.diff(y_mm)) > window_mm + 1e-12:
-        raise InputError(f"CCI: the contact table step ({np.max(np.diff(y_mm)):.3g} mm) is coarser than the "
-                         f"difference window ({window_mm} mm)")
+        raise InputError(
+            f"CCI: the contact table step ({np.max(np.diff(y_mm)):.3g} mm) is coarser than the "
+            f"difference window ({window_mm} mm)"
+        )
     # centred window, shifted inside the table at its ends
     a = np.clip(y_mm - 0.5 * window_mm, y_mm[0], y_mm[-1] - window_mm)
     lo = np.interp(a, y_mm, yc_mm)
@@ -60,7 +62,9 @@ def gaussian_cci(y_mm, yc_mm, sigma_mm: float = 2.5, window_mm: float = DY_WINDO
         raise InputError(f"CCI: sigma must be positive, got {sigma_mm!r}")
     y_mm = np.asarray(y_mm, float)
     if y_mm[0] > -3 * sigma_mm or y_mm[-1] < 3 * sigma_mm:
-        raise InputError(f"CCI: the contact table covers {y_mm[0]:.1f} … {y_mm[-1]:.1f} mm, not ±3σ = ±{3 * sigma_mm} mm")
+        raise InputError(
+            f"CCI: the contact table covers {y_mm[0]:.1f} … {y_mm[-1]:.1f} mm, not ±3σ = ±{3 * sigma_mm} mm"
+        )
     dyc = contact_movement(y_mm, yc_mm, window_mm)
     phi = np.exp(-0.5 * (y_mm / sigma_mm) ** 2) / (np.sqrt(2 * np.pi) * sigma_mm)
     return _integrate(y_mm, phi / dyc, -3 * sigma_mm, 3 * sigma_mm) / (6 * sigma_mm)
@@ -109,8 +113,9 @@ def mbs_cci(y_mm, yc_mm, centres_mm, density, window_mm: float = DY_WINDOW_MM) -
         raise InputError(f"CCI: the displacement distribution integrates to {np.sum(dens) * bin_mm:.6f}, not 1")
     yb = tread_boundary_displacement(y_mm, yc_mm)
     if y_mm[0] > -yb or y_mm[-1] < yb:
-        raise InputError(f"CCI: the contact table ({y_mm[0]:.2f} … {y_mm[-1]:.2f} mm) does not cover ±y_b = "
-                         f"±{yb:.2f} mm")
+        raise InputError(
+            f"CCI: the contact table ({y_mm[0]:.2f} … {y_mm[-1]:.2f} mm) does not cover ±y_b = ±{yb:.2f} mm"
+        )
     dyc = contact_movement(y_mm, yc_mm, window_mm)
     # the distribution as a step function on the table grid (each table position takes its bin's density)
     idx = np.searchsorted(centres - 0.5 * bin_mm, y_mm, side="right") - 1

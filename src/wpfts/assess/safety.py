@@ -57,8 +57,12 @@ def safety_objectives(s, fs, Q_left, Q_right, Y_left, Y_right, Q_bogie_left, Q_b
     _, yqR = sliding_mean(YR / QR, s)
     sl, sr = np.sum(QbL, axis=0), np.sum(QbR, axis=0)
     eta = np.abs(sl - sr) / (sl + sr)
-    return {"Q": float(max(QL.max(), QR.max())), "H": float(np.max(np.abs(H))),
-            "fde": float(max(np.max(np.abs(yqL)), np.max(np.abs(yqR)))), "eta": float(eta.max())}
+    return {
+        "Q": float(max(QL.max(), QR.max())),
+        "H": float(np.max(np.abs(H))),
+        "fde": float(max(np.max(np.abs(yqL)), np.max(np.abs(yqR)))),
+        "eta": float(eta.max()),
+    }
 
 
 def safety_limits(static_wheel_load: float) -> dict:

@@ -40,8 +40,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import fft as sp_fft
 
-from wpfts.errors import InputError
 from wpfts.dynamics import layout as K
+from wpfts.errors import InputError
 from wpfts.vehicle.simulate import RunSettings, Simulation, TrackInput
 
 KMH = 1 / 3.6
@@ -69,8 +69,10 @@ class CriticalSpeedSettings:
 
     def check(self):
         if not (self.accel < 0 and self.v0_kmh > self.v_low_kmh > 1.0):
-            raise InputError(f"critical speed: needs accel < 0 and v0 > v_low > 1 km/h (got accel {self.accel}, "
-                             f"v0 {self.v0_kmh}, v_low {self.v_low_kmh})")
+            raise InputError(
+                f"critical speed: needs accel < 0 and v0 > v_low > 1 km/h (got accel {self.accel}, "
+                f"v0 {self.v0_kmh}, v_low {self.v_low_kmh})"
+            )
         if not (self.kick_amplitude_mm >= 0 and self.kick_length_m > 0 and self.kick_start_m >= 0):
             raise InputError("critical speed: the excitation needs amplitude >= 0, length > 0, start >= 0")
         if not (self.threshold_mm > 0 and self.hold_s > 1.0 and self.settle_s >= 0 and self.segment_s >= 1.0):
@@ -98,8 +100,9 @@ def kick_track(length: float, amplitude: float, start: float, wavelength: float,
     tab = np.zeros((s.size, 7))
     k = (s >= start) & (s <= start + wavelength)
     tab[k, 4] = amplitude * np.sin(2 * np.pi * (s[k] - start) / wavelength)
-    return TrackInput(tab, ds, float(s[-1]), f"straight, alignment kick {amplitude * 1e3:g} mm over "
-                                             f"{wavelength:g} m at {start:g} m")
+    return TrackInput(
+        tab, ds, float(s[-1]), f"straight, alignment kick {amplitude * 1e3:g} mm over {wavelength:g} m at {start:g} m"
+    )
 
 
 def hilbert_envelope(y) -> np.ndarray:
@@ -114,9 +117,9 @@ def hilbert_envelope(y) -> np.ndarray:
     h[0] = 1.0
     if n % 2 == 0:
         h[n // 2] = 1.0
-        h[1:n // 2] = 2.0
+        h[1 : n // 2] = 2.0
     else:
-        h[1:(n + 1) // 2] = 2.0
+        h[1 : (n + 1) // 2] = 2.0
     return np.abs(sp_fft.ifft(sp_fft.fft(y) * h))
 
 
@@ -161,8 +164,7 @@ class CriticalSpeedResult:
     @property
     def bound(self) -> str:
         """'=' a found value, '>=' a lower bound (stable at V0), '<=' an upper bound, '' none."""
-        return {"found": "=", "found_carbody": "=", "stable_at_v0": ">=", "hunting_at_v_low": "<="}.get(
-            self.status, "")
+        return {"found": "=", "found_carbody": "=", "stable_at_v0": ">=", "hunting_at_v_low": "<="}.get(self.status, "")
 
     @property
     def mode(self) -> str:
@@ -185,8 +187,9 @@ def _crossing(t, env, threshold, t_trust):
     return -1 if last >= np.flatnonzero(trusted)[-1] else last + 1
 
 
-def critical_speed(model, wrt, cs: CriticalSpeedSettings | None = None, settings: RunSettings | None = None,
-                   log=None) -> CriticalSpeedResult:
+def critical_speed(
+    model, wrt, cs: CriticalSpeedSettings | None = None, settings: RunSettings | None = None, log=None
+) -> CriticalSpeedResult:
     """The deceleration run of ``model`` on ``wrt`` (the profile pair's table) and its critical speed."""
     cs = cs or CriticalSpeedSettings()
     cs.check()
@@ -224,12 +227,16 @@ def critical_speed(model, wrt, cs: CriticalSpeedSettings | None = None, settings
         if i is not None and i != -1 and t_trust - t[i] >= cs.hold_s:
             if t[i] <= t_exc + cs.settle_s:
                 status = "stable_at_v0"
-                reason = (f"no sustained hunting at {cs.v0_kmh:g} km/h: the envelope fell below {cs.threshold_mm} "
-                          f"mm {t[i] - t_exc:.2f} s after the excitation")
+                reason = (
+                    f"no sustained hunting at {cs.v0_kmh:g} km/h: the envelope fell below {cs.threshold_mm} "
+                    f"mm {t[i] - t_exc:.2f} s after the excitation"
+                )
             else:
                 status = "found"
-                reason = (f"the envelope fell below {cs.threshold_mm} mm for good at t = {t[i]:.2f} s, "
-                          f"V = {V[i] / KMH:.2f} km/h")
+                reason = (
+                    f"the envelope fell below {cs.threshold_mm} mm for good at t = {t[i]:.2f} s, "
+                    f"V = {V[i] / KMH:.2f} km/h"
+                )
             break
         if i is None and t_trust >= t_exc + cs.settle_s + cs.hold_s:
             status = "stable_at_v0"
@@ -251,8 +258,10 @@ def critical_speed(model, wrt, cs: CriticalSpeedSettings | None = None, settings
         cycle = limit_cycle(t, np.concatenate(qs), model.names, int(model.ws[0]), i)
         if cycle["mode"] == "carbody":
             status = "found_carbody"
-            reason += (f"; the oscillation that ends there is a car-body mode at {cycle['frequency_Hz']:.2f} Hz "
-                       f"(below {CARBODY_MODE_HZ} Hz), not bogie hunting")
+            reason += (
+                f"; the oscillation that ends there is a car-body mode at {cycle['frequency_Hz']:.2f} Hz "
+                f"(below {CARBODY_MODE_HZ} Hz), not bogie hunting"
+            )
     elif status == "stable_at_v0":
         vcr = cs.v0_kmh
     elif status == "hunting_at_v_low":
@@ -260,8 +269,19 @@ def critical_speed(model, wrt, cs: CriticalSpeedSettings | None = None, settings
         cycle = limit_cycle(t, np.concatenate(qs), model.names, int(model.ws[0]), t.size - 1)
     else:
         vcr = float("nan")
-    return CriticalSpeedResult(vcr, status, reason, t, V, y, env, wall, cs,
-                               meta={"t_excitation_end": t_exc, "track": track.description}, cycle=cycle)
+    return CriticalSpeedResult(
+        vcr,
+        status,
+        reason,
+        t,
+        V,
+        y,
+        env,
+        wall,
+        cs,
+        meta={"t_excitation_end": t_exc, "track": track.description},
+        cycle=cycle,
+    )
 
 
 # ----------------------------------------------------------------------------------------- linear
@@ -338,8 +358,14 @@ def least_damped(model, wrt, V: float, amplitude: float = 3e-3, settings: RunSet
     return float(osc[i].real), float(osc[i].imag / (2 * np.pi))
 
 
-def linear_critical_speed(model, wrt, amplitude: float = 3e-3, speeds_kmh=(50.0, 600.0),
-                          settings: RunSettings | None = None, tol_kmh: float = 0.5) -> dict:
+def linear_critical_speed(
+    model,
+    wrt,
+    amplitude: float = 3e-3,
+    speeds_kmh=(50.0, 600.0),
+    settings: RunSettings | None = None,
+    tol_kmh: float = 0.5,
+) -> dict:
     """The lowest speed (km/h) in ``speeds_kmh`` at which the quasi-linear model becomes unstable: a scan in
     25 km/h steps, then bisection to ``tol_kmh``. ``vcr_lin`` is NaN with ``bound`` '>=' when it is stable
     up to the upper speed, the lower speed with '<=' when already unstable there."""
@@ -366,8 +392,15 @@ def linear_critical_speed(model, wrt, amplitude: float = 3e-3, speeds_kmh=(50.0,
     return {**out, "vcr_lin": float(0.5 * (a + b)), "bound": "=", "frequency_at_vcr_Hz": float(fb)}
 
 
-def constant_speed_check(model, wrt, from_kmh: float, holds_kmh, duration: float = 20.0,
-                         cs: CriticalSpeedSettings | None = None, settings: RunSettings | None = None) -> list[dict]:
+def constant_speed_check(
+    model,
+    wrt,
+    from_kmh: float,
+    holds_kmh,
+    duration: float = 20.0,
+    cs: CriticalSpeedSettings | None = None,
+    settings: RunSettings | None = None,
+) -> list[dict]:
     """Hunting or not at constant speeds: the deceleration run of :func:`critical_speed` is followed down to
     ``from_kmh`` (on its limit cycle if it hunts there), then, from that one state, held at each speed of
     ``holds_kmh`` for ``duration`` s. Returns per speed the envelope's mean over the first and the last 2 s of
@@ -379,8 +412,14 @@ def constant_speed_check(model, wrt, from_kmh: float, holds_kmh, duration: float
     x = model.bodies[:, 4]
     v_hold = max(holds_kmh) * KMH
     length = (V0**2 - (from_kmh * KMH) ** 2) / (2 * -cs.accel) + v_hold * duration + (x.max() - x.min()) + 50
-    sim = Simulation(model, wrt, kick_track(length, cs.kick_amplitude_mm * 1e-3, cs.kick_start_m, cs.kick_length_m),
-                     V0, accel=cs.accel, settings=rs)
+    sim = Simulation(
+        model,
+        wrt,
+        kick_track(length, cs.kick_amplitude_mm * 1e-3, cs.kick_start_m, cs.kick_length_m),
+        V0,
+        accel=cs.accel,
+        settings=rs,
+    )
     r = sim.run(duration=(from_kmh - cs.v0_kmh) * KMH / cs.accel, chunk_s=10.0)
     if r.status != "ok":
         return [{"status": r.status, "reason": r.reason} for _ in holds_kmh]
@@ -395,32 +434,48 @@ def constant_speed_check(model, wrt, from_kmh: float, holds_kmh, duration: float
         env = hilbert_envelope(r.y_rel[:, 0])
         n2 = int(2.0 * cs.output_hz)
         # the first and last second of the record carry the FFT envelope's end effect: skip them
-        first = float(np.mean(env[int(cs.output_hz):int(cs.output_hz) + n2]))
-        last = float(np.mean(env[-int(cs.output_hz) - n2:-int(cs.output_hz)]))
+        first = float(np.mean(env[int(cs.output_hz) : int(cs.output_hz) + n2]))
+        last = float(np.mean(env[-int(cs.output_hz) - n2 : -int(cs.output_hz)]))
         out.append({"status": r.status, "reason": r.reason, "envelope_start": first, "envelope_end": last})
     return out
 
 
-def confirm_critical_speed(model, wrt, res: CriticalSpeedResult, delta_kmh: float = 5.0, duration: float = 20.0,
-                           settings: RunSettings | None = None) -> dict:
+def confirm_critical_speed(
+    model,
+    wrt,
+    res: CriticalSpeedResult,
+    delta_kmh: float = 5.0,
+    duration: float = 20.0,
+    settings: RunSettings | None = None,
+) -> dict:
     """The constant-speed check of a found v_cr: from the decelerating run's state at v_cr + δ, hunting must
     go on at v_cr + δ (envelope at the end at or above the threshold) and die out at v_cr − δ (below it).
     Returns the two end envelopes (mm) and ``vcr_confirmed``; an empty dict where v_cr was not found."""
     if res.status not in ("found", "found_carbody") or not delta_kmh > 0:
         return {}
     cs = res.settings
-    above, below = constant_speed_check(model, wrt, res.vcr_kmh + delta_kmh,
-                                        (res.vcr_kmh + delta_kmh, res.vcr_kmh - delta_kmh), duration, cs, settings)
+    above, below = constant_speed_check(
+        model, wrt, res.vcr_kmh + delta_kmh, (res.vcr_kmh + delta_kmh, res.vcr_kmh - delta_kmh), duration, cs, settings
+    )
     thr = cs.threshold_mm * 1e-3
     ok = above["status"] == "ok" and below["status"] == "ok"
-    return {"check_above_mm": above.get("envelope_end", float("nan")) * 1e3,
-            "check_below_mm": below.get("envelope_end", float("nan")) * 1e3,
-            "vcr_confirmed": bool(ok and above["envelope_end"] >= thr and below["envelope_end"] < thr)}
+    return {
+        "check_above_mm": above.get("envelope_end", float("nan")) * 1e3,
+        "check_below_mm": below.get("envelope_end", float("nan")) * 1e3,
+        "vcr_confirmed": bool(ok and above["envelope_end"] >= thr and below["envelope_end"] < thr),
+    }
 
 
 #: units of the columns of :func:`stability_row`
-ROW_UNITS = {"vcr": "km/h", "vcr_lin": "km/h", "f_lin": "Hz", "vcr_freq_Hz": "Hz", "check_above_mm": "mm",
-             "check_below_mm": "mm", "wall_time": "s"}
+ROW_UNITS = {
+    "vcr": "km/h",
+    "vcr_lin": "km/h",
+    "f_lin": "Hz",
+    "vcr_freq_Hz": "Hz",
+    "check_above_mm": "mm",
+    "check_below_mm": "mm",
+    "wall_time": "s",
+}
 
 
 def stability_row(model, wrt, cs: CriticalSpeedSettings, settings: RunSettings, check: bool = False, log=None):
@@ -431,11 +486,25 @@ def stability_row(model, wrt, cs: CriticalSpeedSettings, settings: RunSettings, 
     t0 = time.perf_counter()
     res = critical_speed(model, wrt, cs, settings, log=log)
     lin = linear_critical_speed(model, wrt, cs.linear_amplitude_mm * 1e-3, cs.linear_speeds_kmh, settings)
-    row = {"vcr": res.vcr_kmh, "vcr_bound": res.bound, "vcr_status": res.status, "vcr_reason": res.reason,
-           "vcr_mode": res.mode, "vcr_freq_Hz": res.frequency_Hz, "vcr_lin": lin["vcr_lin"],
-           "vcr_lin_bound": lin["bound"], "f_lin": lin["frequency_at_vcr_Hz"]}
+    row = {
+        "vcr": res.vcr_kmh,
+        "vcr_bound": res.bound,
+        "vcr_status": res.status,
+        "vcr_reason": res.reason,
+        "vcr_mode": res.mode,
+        "vcr_freq_Hz": res.frequency_Hz,
+        "vcr_lin": lin["vcr_lin"],
+        "vcr_lin_bound": lin["bound"],
+        "f_lin": lin["frequency_at_vcr_Hz"],
+    }
     if check:
-        row.update({"check_above_mm": float("nan"), "check_below_mm": float("nan"), "vcr_confirmed": None,
-                    **confirm_critical_speed(model, wrt, res, cs.check_delta_kmh, cs.check_duration_s, settings)})
+        row.update(
+            {
+                "check_above_mm": float("nan"),
+                "check_below_mm": float("nan"),
+                "vcr_confirmed": None,
+                **confirm_critical_speed(model, wrt, res, cs.check_delta_kmh, cs.check_duration_s, settings),
+            }
+        )
     row["wall_time"] = time.perf_counter() - t0
     return row, res, lin

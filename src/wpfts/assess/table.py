@@ -11,9 +11,31 @@ from wpfts.errors import InputError
 #: the objective columns in the paper's order (Eq. 22); those not computed yet are left out of the table
 DIMENSIONS = ("Sh_mm", "Sd_mm", "qR_mm")
 OBJECTIVE_ORDER = ("wt", "wf", "fsu", "Q", "H", "fde", "eta", "vcr", "Nmv", "CCI", "RD")
-UNITS = {"alpha1": "1", "alpha2": "1", "wt": "J", "wf": "J", "fsu": "m", "Q": "N", "H": "N", "fde": "1",
-         "eta": "1", "vcr": "km/h", "Nmv": "1", "CCI": "1/mm", "RD": "nm", "CCI_gauss": "1/mm", "vcr_lin": "km/h",
-         "Sh_mm": "mm", "Sd_mm": "mm", "qR_mm": "mm", "wt_spin": "J", "wf_spin": "J", "Nmv_bogie1": "1", "Nmv_centre": "1", "Nmv_bogie2": "1"}
+UNITS = {
+    "alpha1": "1",
+    "alpha2": "1",
+    "wt": "J",
+    "wf": "J",
+    "fsu": "m",
+    "Q": "N",
+    "H": "N",
+    "fde": "1",
+    "eta": "1",
+    "vcr": "km/h",
+    "Nmv": "1",
+    "CCI": "1/mm",
+    "RD": "nm",
+    "CCI_gauss": "1/mm",
+    "vcr_lin": "km/h",
+    "Sh_mm": "mm",
+    "Sd_mm": "mm",
+    "qR_mm": "mm",
+    "wt_spin": "J",
+    "wf_spin": "J",
+    "Nmv_bogie1": "1",
+    "Nmv_centre": "1",
+    "Nmv_bogie2": "1",
+}
 
 
 def _pid_to_sid(pid: str) -> int:

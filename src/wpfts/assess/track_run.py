@@ -22,13 +22,34 @@ from wpfts.errors import InputError
 from wpfts.vehicle.simulate import StoredRun
 
 CONTACT = ("N", "Fx", "Fy", "Mz", "xi", "eta", "spin", "s_wheel", "a", "b", "Q", "Y")
-REQUIRED = (("time/t", "time/s", "wheelsets/y_rel", "floor/ax", "floor/ay", "floor/az")
-            + tuple(f"contact/{c}" for c in CONTACT))
+REQUIRED = ("time/t", "time/s", "wheelsets/y_rel", "floor/ax", "floor/ay", "floor/az") + tuple(
+    f"contact/{c}" for c in CONTACT
+)
 OBJECTIVES = ("wt", "wf", "fsu", "Q", "H", "fde", "eta", "Nmv")
-UNITS = {"wt": "J", "wf": "J", "fsu": "m", "Q": "N", "H": "N", "fde": "1", "eta": "1", "Nmv": "1",
-         "wt_spin": "J", "wf_spin": "J", "Nmv_bogie1": "1", "Nmv_centre": "1", "Nmv_bogie2": "1",
-         "Q0": "N", "Q_limit": "N", "H_limit": "N", "fde_limit": "1", "eta_limit": "1",
-         "y1_rms": "m", "y1_max": "m", "distance": "m", "duration": "s"}
+UNITS = {
+    "wt": "J",
+    "wf": "J",
+    "fsu": "m",
+    "Q": "N",
+    "H": "N",
+    "fde": "1",
+    "eta": "1",
+    "Nmv": "1",
+    "wt_spin": "J",
+    "wf_spin": "J",
+    "Nmv_bogie1": "1",
+    "Nmv_centre": "1",
+    "Nmv_bogie2": "1",
+    "Q0": "N",
+    "Q_limit": "N",
+    "H_limit": "N",
+    "fde_limit": "1",
+    "eta_limit": "1",
+    "y1_rms": "m",
+    "y1_max": "m",
+    "distance": "m",
+    "duration": "s",
+}
 #: EN 12299 floor positions, in the order of the run's floor channels
 POSITIONS = ("bogie1", "centre", "bogie2")
 
@@ -39,11 +60,12 @@ def _check(run: StoredRun, name: str, fs: float) -> None:
         raise InputError(f"track run '{name}': missing channel(s) {', '.join(missing)}")
     n = run["time/t"].size
     if run["floor/ay"].shape[1] != len(POSITIONS):
-        raise InputError(f"track run '{name}': {run['floor/ay'].shape[1]} floor positions, expected "
-                         f"{len(POSITIONS)} ({', '.join(POSITIONS)})")
+        raise InputError(
+            f"track run '{name}': {run['floor/ay'].shape[1]} floor positions, expected "
+            f"{len(POSITIONS)} ({', '.join(POSITIONS)})"
+        )
     if n / fs < BLOCK_S:
-        raise InputError(f"track run '{name}': {n / fs:.2f} s long, shorter than one {BLOCK_S:g} s EN 12299 "
-                         "block")
+        raise InputError(f"track run '{name}': {n / fs:.2f} s long, shorter than one {BLOCK_S:g} s EN 12299 block")
 
 
 def _first_wheelset(run: StoredRun, name: str):
@@ -75,8 +97,9 @@ def prepared(run: StoredRun, name: str = "run") -> tuple:
     return s, fs, c, on, _floor_rms(run, fs)
 
 
-def track_objectives(run: StoredRun, static_wheel_load: float, name: str = "run",
-                     include_spin: bool = False, pre: tuple | None = None) -> dict:
+def track_objectives(
+    run: StoredRun, static_wheel_load: float, name: str = "run", include_spin: bool = False, pre: tuple | None = None
+) -> dict:
     """The objectives, limits and flags of a completed run (SI units, :data:`UNITS`).
 
     ``static_wheel_load``: Q0 (N) of the vehicle, for the EN 14363 limits. With ``include_spin`` the wear
@@ -101,16 +124,28 @@ def track_objectives(run: StoredRun, static_wheel_load: float, name: str = "run"
     saf = safety_objectives(s, fs, Q[:, 1], Q[:, 0], Y[:, 1], Y[:, 0], Qb[:, :, 1].T, Qb[:, :, 0].T)
     lim = safety_limits(static_wheel_load)
 
-    nmv = {p: float(6.0 * np.sqrt(sum(np.percentile(rms[(p, k)], 95) ** 2 for k in ("ax", "ay", "az"))))
-           for p in POSITIONS}
+    nmv = {
+        p: float(6.0 * np.sqrt(sum(np.percentile(rms[(p, k)], 95) ** 2 for k in ("ax", "ay", "az")))) for p in POSITIONS
+    }
     y1 = np.asarray(run["wheelsets/y_rel"], float)[:, 0]
     wear = ws if include_spin else w
-    out = {"wt": wear["wt"], "wf": wear["wf"], "fsu": fsu, **saf, "Nmv": max(nmv.values()),
-           "wt_spin": ws["wt"], "wf_spin": ws["wf"], **{f"Nmv_{p}": v for p, v in nmv.items()},
-           "Q0": float(static_wheel_load), **{f"{k}_limit": float(v) for k, v in lim.items()},
-           **{f"{k}_ok": bool(saf[k] < lim[k]) for k in lim},
-           "y1_rms": float(np.sqrt(np.mean(y1**2))), "y1_max": float(np.max(np.abs(y1))),
-           "distance": float(s[-1] - s[0]), "duration": float(run["time/t"][-1] - run["time/t"][0])}
+    out = {
+        "wt": wear["wt"],
+        "wf": wear["wf"],
+        "fsu": fsu,
+        **saf,
+        "Nmv": max(nmv.values()),
+        "wt_spin": ws["wt"],
+        "wf_spin": ws["wf"],
+        **{f"Nmv_{p}": v for p, v in nmv.items()},
+        "Q0": float(static_wheel_load),
+        **{f"{k}_limit": float(v) for k, v in lim.items()},
+        **{f"{k}_ok": bool(saf[k] < lim[k]) for k in lim},
+        "y1_rms": float(np.sqrt(np.mean(y1**2))),
+        "y1_max": float(np.max(np.abs(y1))),
+        "distance": float(s[-1] - s[0]),
+        "duration": float(run["time/t"][-1] - run["time/t"][0]),
+    }
     out["safety_ok"] = all(out[f"{k}_ok"] for k in lim)
     return out
 
@@ -134,7 +169,14 @@ def run_series(run: StoredRun, name: str = "run", pre: tuple | None = None) -> d
     flange = c["s_wheel"] < FLANGE_BOUNDARY
     Q, Y = lowpass(c["Q"].sum(-1).T, fs), lowpass(c["Y"].sum(-1).T, fs)
     s2m, yq_r = sliding_mean(Y[0] / Q[0], s)
-    return {"s": s, "tg_tread": np.where(flange, 0.0, tg).sum(axis=(1, 2)),
-            "tg_flange": np.where(flange, tg, 0.0).sum(axis=(1, 2)), "s2m": s2m, "yq_right": yq_r,
-            "yq_left": sliding_mean(Y[1] / Q[1], s)[1], "H": sliding_mean(Y[0] + Y[1], s)[1],
-            "rms": rms, "fs": fs}
+    return {
+        "s": s,
+        "tg_tread": np.where(flange, 0.0, tg).sum(axis=(1, 2)),
+        "tg_flange": np.where(flange, tg, 0.0).sum(axis=(1, 2)),
+        "s2m": s2m,
+        "yq_right": yq_r,
+        "yq_left": sliding_mean(Y[1] / Q[1], s)[1],
+        "H": sliding_mean(Y[0] + Y[1], s)[1],
+        "rms": rms,
+        "fs": fs,
+    }

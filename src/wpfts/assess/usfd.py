@@ -8,7 +8,8 @@ UIC60 900A rail: wear rate K (µg per metre rolled per mm² of contact) against 
 The published K3 line is discontinuous at its lower boundary (61.9·77.2 − 4778.7 ≈ 0, it reaches 55 only at
 78.09); here K3 is taken as max(55, 61.9·Tγ/A − 4778.7), i.e. the severe plateau continues to 78.09 and the
 function is continuous and non-decreasing (``shared/reference/vehicle_contact.md`` §3.2). K1 meets K2 within
-0.2 % (5.3·10.4 = 55.12); it is capped at 55 over 10.38–10.4 for the same reason. Material removed: Δm = K·(rolled distance) per mm² of the
+0.2 % (5.3·10.4 = 55.12); it is capped at 55 over 10.38–10.4 for the same reason. Material removed:
+Δm = K·(rolled distance) per mm² of the
 surface swept; depth Δz = Δm/ρ with ρ = 7850 kg/m³ = 7.85e-3 g/mm³.
 """
 

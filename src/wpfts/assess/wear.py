@@ -34,8 +34,10 @@ def wear_indices(s, Fx, Fy, gx, gy, y_wheel, Mz=None, phi=None, include_spin: bo
     """(wt, wf) in J: arrays (n,) or (n, patches) of forces (N), creepages (–), contact positions on the
     wheel (m, EN 13715); NaN force entries (a patch not in contact) count as zero."""
     w = interval_weights(s)
-    Fx, Fy, gx, gy, yw = (np.atleast_2d(np.asarray(v, float).T).T if np.ndim(v) == 1 else np.asarray(v, float)
-                          for v in (Fx, Fy, gx, gy, y_wheel))
+    Fx, Fy, gx, gy, yw = (
+        np.atleast_2d(np.asarray(v, float).T).T if np.ndim(v) == 1 else np.asarray(v, float)
+        for v in (Fx, Fy, gx, gy, y_wheel)
+    )
     if not (Fx.shape == Fy.shape == gx.shape == gy.shape == yw.shape and Fx.shape[0] == w.size):
         raise InputError("wear: forces, creepages and contact positions must have the same shape (n, patches)")
     tg = np.abs(Fx * gx) + np.abs(Fy * gy)
@@ -45,8 +47,10 @@ def wear_indices(s, Fx, Fy, gx, gy, y_wheel, Mz=None, phi=None, include_spin: bo
         tg = tg + np.abs(np.asarray(Mz, float).reshape(tg.shape) * np.asarray(phi, float).reshape(tg.shape))
     tg = np.nan_to_num(tg)
     flange = yw < FLANGE_BOUNDARY
-    return {"wt": float(np.sum(np.where(~flange, tg, 0.0).sum(axis=1) * w)),
-            "wf": float(np.sum(np.where(flange, tg, 0.0).sum(axis=1) * w))}
+    return {
+        "wt": float(np.sum(np.where(~flange, tg, 0.0).sum(axis=1) * w)),
+        "wf": float(np.sum(np.where(flange, tg, 0.0).sum(axis=1) * w)),
+    }
 
 
 def fatigue_index(Fx, Fy, Fn, a, b, k: float = K_SHEAR) -> np.ndarray:
@@ -60,6 +64,10 @@ def fatigue_index(Fx, Fy, Fn, a, b, k: float = K_SHEAR) -> np.ndarray:
 def surface_fatigue(s, Fx, Fy, Fn, a, b, k: float = K_SHEAR) -> float:
     """f_su (m): distance over which FI > 0 for at least one patch (paper Eq. 8), trapezoidal in distance."""
     w = interval_weights(s)
-    fi = np.atleast_2d(fatigue_index(Fx, Fy, Fn, a, b, k).T).T if np.ndim(Fx) == 1 else fatigue_index(Fx, Fy, Fn, a, b, k)
+    fi = (
+        np.atleast_2d(fatigue_index(Fx, Fy, Fn, a, b, k).T).T
+        if np.ndim(Fx) == 1
+        else fatigue_index(Fx, Fy, Fn, a, b, k)
+    )
     on = np.any(np.nan_to_num(fi, nan=-1.0) > 0, axis=1)
     return float(np.sum(w[on]))

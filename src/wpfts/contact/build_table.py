@@ -11,8 +11,9 @@ from wpfts.contact.table import FILE, build_table, write_table
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m wpfts.contact.build_table",
-                                 description="Build the exact-theory creep table shipped with wpfts.")
+    ap = argparse.ArgumentParser(
+        prog="python -m wpfts.contact.build_table", description="Build the exact-theory creep table shipped with wpfts."
+    )
     ap.add_argument("--out", default=str(FILE), help=f"output .npz [{FILE}]")
     ap.add_argument("--workers", type=int, default=1, help="processes [1]")
     args = ap.parse_args(argv)

@@ -41,8 +41,10 @@ def check_table_nu(model: str, nu: float) -> None:
         from wpfts.contact.table import SPEC
 
         if abs(nu - SPEC["nu"]) > 1e-9:
-            raise InputError(f"creep model 'table': built for Poisson's ratio {SPEC['nu']}, got nu = {nu!r}; use "
-                             f"another contact.creep_model or rebuild the table (python -m wpfts.contact.build_table)")
+            raise InputError(
+                f"creep model 'table': built for Poisson's ratio {SPEC['nu']}, got nu = {nu!r}; use "
+                f"another contact.creep_model or rebuild the table (python -m wpfts.contact.build_table)"
+            )
 
 
 def law_data(model: str) -> tuple:
@@ -55,6 +57,8 @@ def law_data(model: str) -> tuple:
 
         _TABLE_DATA.extend(load_table())
     return (TABLE, *_TABLE_DATA)
+
+
 BOUNDS = {"parabolic": PARABOLIC, "elliptic": ELLIPTIC}
 
 #: modified FASTSIM parameters k0, α∞, β (Spiryagin et al. 2013 via the CONTACT user guide)
@@ -70,15 +74,28 @@ POLACH_2005 = {"dry": (1.00, 0.40, 0.55, 0.40, 0.60), "wet": (0.30, 0.10, 0.30, 
 ContactLaw = namedtuple("ContactLaw", "model mu G nu nx ny bound extended polach kalker values axes")
 
 
-def contact_law(model: str, mu: float, G: float, nu: float, grid: tuple[int, int] = (20, 20),
-                bound: str = "parabolic", polach=None) -> ContactLaw:
+def contact_law(
+    model: str, mu: float, G: float, nu: float, grid: tuple[int, int] = (20, 20), bound: str = "parabolic", polach=None
+) -> ContactLaw:
     """The :class:`ContactLaw` of model ``model`` (a name of CREEP_MODELS); ``polach``: the 2005 set
     (k_A, k_S, μ0, A, B) or None (its μ0 is then the law's μ)."""
     extended = polach is not None
     pol = np.asarray(polach if extended else (1.0, 1.0, 0.0, 1.0, 0.0), dtype=float)
     kalker, values, axes = law_data(model)
-    return ContactLaw(MODEL_ID[model], float(pol[2] if extended else mu), float(G), float(nu), int(grid[0]),
-                      int(grid[1]), BOUNDS[bound], extended, pol, kalker, values, axes)
+    return ContactLaw(
+        MODEL_ID[model],
+        float(pol[2] if extended else mu),
+        float(G),
+        float(nu),
+        int(grid[0]),
+        int(grid[1]),
+        BOUNDS[bound],
+        extended,
+        pol,
+        kalker,
+        values,
+        axes,
+    )
 
 
 @njit(cache=True)
@@ -92,18 +109,43 @@ def creep_kernel(law, a, b, N, mu, xi, eta, phi, V):
     if model == 0:
         ab = a * b
         r = np.sqrt(ab)
-        return (-G * ab * c[0] * xi, -G * ab * (c[1] * eta + r * c[2] * phi),
-                -G * ab * (-r * c[2] * eta + ab * c[3] * phi))
+        return (
+            -G * ab * c[0] * xi,
+            -G * ab * (c[1] * eta + r * c[2] * phi),
+            -G * ab * (-r * c[2] * eta + ab * c[3] * phi),
+        )
     if model == 3:
         pp = law.polach
-        return polach_kernel(a, b, N, mu, G, c[0], c[1], c[2], c[3], xi, eta, phi, V, pp[0], pp[1], pp[3], pp[4],
-                             law.extended)
+        return polach_kernel(
+            a, b, N, mu, G, c[0], c[1], c[2], c[3], xi, eta, phi, V, pp[0], pp[1], pp[3], pp[4], law.extended
+        )
     kred = 1.0
     if model == 2:
         kred = spiryagin_factor(a, b, N, mu, G, c[0], xi, eta, phi, 0.54, 0.02, 0.64)
     dummy = np.empty((1, 1))
-    return fastsim_kernel(a, b, N, mu, G, c[0], c[1], c[2], xi, eta, phi, law.nx, law.ny, law.bound, kred, False,
-                          dummy, dummy, dummy, dummy, dummy)
+    return fastsim_kernel(
+        a,
+        b,
+        N,
+        mu,
+        G,
+        c[0],
+        c[1],
+        c[2],
+        xi,
+        eta,
+        phi,
+        law.nx,
+        law.ny,
+        law.bound,
+        kred,
+        False,
+        dummy,
+        dummy,
+        dummy,
+        dummy,
+        dummy,
+    )
 
 
 @njit(cache=True)
@@ -146,9 +188,24 @@ def _checked(name, v, positive=True):
     return v
 
 
-def creep_forces(model: str, a, b, N, xi, eta, phi, mu=0.3, G: float = 82e9, nu: float = 0.28, V=None,
-                 nx: int = 20, ny: int = 20, bound: str = "parabolic", polach_extension: str | None = None,
-                 distributions: bool = False) -> CreepResult:
+def creep_forces(
+    model: str,
+    a,
+    b,
+    N,
+    xi,
+    eta,
+    phi,
+    mu=0.3,
+    G: float = 82e9,
+    nu: float = 0.28,
+    V=None,
+    nx: int = 20,
+    ny: int = 20,
+    bound: str = "parabolic",
+    polach_extension: str | None = None,
+    distributions: bool = False,
+) -> CreepResult:
     """Creep forces of ``model`` for one or many contacts (arrays broadcast together).
 
     Parameters: semi-axes a (rolling direction), b (m); normal force N (N); creepages xi, eta (–), spin phi
@@ -171,14 +228,21 @@ def creep_forces(model: str, a, b, N, xi, eta, phi, mu=0.3, G: float = 82e9, nu:
     extended = polach_extension is not None
     if extended:
         if model != "polach" or polach_extension not in POLACH_2005:
-            raise InputError(f"polach_extension '{polach_extension}': only for model 'polach', one of "
-                             f"{', '.join(POLACH_2005)}")
+            raise InputError(
+                f"polach_extension '{polach_extension}': only for model 'polach', one of {', '.join(POLACH_2005)}"
+            )
         if V is None:
             raise InputError("creep forces: the Polach 2005 extension needs the rolling speed V")
-    arrs = np.broadcast_arrays(_checked("a", a), _checked("b", b), _checked("N", N), _checked("mu", mu),
-                               _checked("xi", xi, False), _checked("eta", eta, False),
-                               _checked("phi", phi, False),
-                               _checked("V", 1.0 if V is None else V, False))
+    arrs = np.broadcast_arrays(
+        _checked("a", a),
+        _checked("b", b),
+        _checked("N", N),
+        _checked("mu", mu),
+        _checked("xi", xi, False),
+        _checked("eta", eta, False),
+        _checked("phi", phi, False),
+        _checked("V", 1.0 if V is None else V, False),
+    )
     a_, b_, N_, mu_, xi_, eta_, phi_, V_ = (np.ascontiguousarray(x, dtype=float).ravel() for x in arrs)
     # creep_batch takes each contact's own μ; the law's μ is the first one's
     law = contact_law(model, float(mu_[0]), G, nu, (nx, ny), bound, POLACH_2005[polach_extension] if extended else None)
@@ -194,8 +258,25 @@ def creep_forces(model: str, a, b, N, xi, eta, phi, mu=0.3, G: float = 82e9, nu:
         if model == "fastsim_modified":
             kred = spiryagin_factor(a_[0], b_[0], N_[0], mu_[0], float(G), c[0], xi_[0], eta_[0], phi_[0], *SPIRYAGIN)
         grids = [np.zeros((ny, nx)) for _ in range(5)]
-        fastsim_kernel(a_[0], b_[0], N_[0], mu_[0], float(G), c[0], c[1], c[2], xi_[0], eta_[0], phi_[0], int(nx),
-                       int(ny), BOUNDS[bound], kred, True, *grids)
+        fastsim_kernel(
+            a_[0],
+            b_[0],
+            N_[0],
+            mu_[0],
+            float(G),
+            c[0],
+            c[1],
+            c[2],
+            xi_[0],
+            eta_[0],
+            phi_[0],
+            int(nx),
+            int(ny),
+            BOUNDS[bound],
+            kred,
+            True,
+            *grids,
+        )
         dy = 2 * b_[0] / ny
         yc = -b_[0] + (np.arange(ny) + 0.5) * dy
         ay = a_[0] * np.sqrt(np.maximum(1 - (yc / b_[0]) ** 2, 0))

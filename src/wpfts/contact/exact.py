@@ -240,8 +240,20 @@ def solve_normalised(ab_ratio, nu, xs, es, ps, nx, ny, tol=1e-10, max_newton=60,
             return np.concatenate([(vx - (D[0] * zx + D[2] * zy)).ravel(), (vy - (D[2] * zx + D[1] * zy)).ravel()])
 
         def mv(v, D=D):
-            _march(v[:n].reshape(ny, nx), v[n:].reshape(ny, nx), D[0], D[1], D[2], r, op.self_x, op.self_y,
-                   op.up_x, op.up_y, op.up_xy, pre)
+            _march(
+                v[:n].reshape(ny, nx),
+                v[n:].reshape(ny, nx),
+                D[0],
+                D[1],
+                D[2],
+                r,
+                op.self_x,
+                op.self_y,
+                op.up_x,
+                op.up_y,
+                op.up_xy,
+                pre,
+            )
             return pre.reshape(-1).copy()
 
         J = spla.LinearOperator((2 * n, 2 * n), matvec=jv)
@@ -286,13 +298,15 @@ class ExactResult:
 def _check(name, v, positive=True):
     v = float(v)
     if not np.isfinite(v) or (positive and not v > 0):
-        raise InputError(f"exact rolling contact: {name} must be {'positive and ' if positive else ''}finite, "
-                         f"got {v!r}")
+        raise InputError(
+            f"exact rolling contact: {name} must be {'positive and ' if positive else ''}finite, got {v!r}"
+        )
     return v
 
 
-def exact_rolling(a, b, N, xi, eta, phi, mu=0.3, G=82e9, nu=0.28, grid=(50, 50), tol=1e-10,
-                  max_newton=60) -> ExactResult:
+def exact_rolling(
+    a, b, N, xi, eta, phi, mu=0.3, G=82e9, nu=0.28, grid=(50, 50), tol=1e-10, max_newton=60
+) -> ExactResult:
     """Kalker's exact steady rolling solution of one Hertzian contact (see the module). ``grid`` = (nx, ny)
     elements along x (rolling) and y; ``tol``: largest residual of Coulomb's law per element, in μ p0."""
     a, b, N, mu, G = (_check(k, v) for k, v in (("a", a), ("b", b), ("N", N), ("mu", mu), ("G", G)))
@@ -314,6 +328,18 @@ def exact_rolling(a, b, N, xi, eta, phi, mu=0.3, G=82e9, nu=0.28, grid=(50, 50),
     sy = np.where(op.inside, np.pi * (es + ps * op.X) - by, 0.0)
     adh = op.inside & (np.hypot(tx, ty) < op.g * (1 - 1e-6))
     unit = mu * p0 / (np.pi * G)  # the solver's slip unit
-    return ExactResult(fx * mu * N, fy * mu * N, mz * mu * N * c, op.X[0] * c, op.Y[:, 0] * c, tx * mu * p0,
-                       ty * mu * p0, np.where(adh, 0.0, sx * unit), np.where(adh, 0.0, sy * unit), op.inside.copy(),
-                       adh, int(it), float(res))
+    return ExactResult(
+        fx * mu * N,
+        fy * mu * N,
+        mz * mu * N * c,
+        op.X[0] * c,
+        op.Y[:, 0] * c,
+        tx * mu * p0,
+        ty * mu * p0,
+        np.where(adh, 0.0, sx * unit),
+        np.where(adh, 0.0, sy * unit),
+        op.inside.copy(),
+        adh,
+        int(it),
+        float(res),
+    )

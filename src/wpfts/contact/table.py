@@ -38,8 +38,17 @@ from wpfts.files import atomic_path
 #: version of the table's definition (grid, map, solver); a file of another version is refused
 VERSION = "wpfts-creep-table-2"
 #: the table's definition
-SPEC = {"nu": 0.28, "ab_range": (0.1, 10.0), "n_ab": 9, "n_theta": 9, "n_psi": 25, "n_u": 17, "r0": 1.0,
-        "grid": 40, "edge": 1e-4}
+SPEC = {
+    "nu": 0.28,
+    "ab_range": (0.1, 10.0),
+    "n_ab": 9,
+    "n_theta": 9,
+    "n_psi": 25,
+    "n_u": 17,
+    "r0": 1.0,
+    "grid": 40,
+    "edge": 1e-4,
+}
 FILE = Path(__file__).parent / "data" / "creep_table.npz"
 
 
@@ -79,8 +88,10 @@ def _solve_slice(args):
                 xs, es, ps = _node_creepages(t, ps_, uu, spec)
                 fx, fy, mz, px, py, _, _, res = solve_normalised(ab, spec["nu"], xs, es, ps, nx, ny, start=start)
                 if not res <= 1e-9:
-                    raise RuntimeError(f"creep table: node a/b {ab:.3g}, θ {t:.3f}, ψ {ps_:.3f}, u {uu:.3f} did "
-                                       f"not converge (residual {res:.2e})")
+                    raise RuntimeError(
+                        f"creep table: node a/b {ab:.3g}, θ {t:.3f}, ψ {ps_:.3f}, u {uu:.3f} did "
+                        f"not converge (residual {res:.2e})"
+                    )
                 out[i, m, j] = fx, fy, mz
                 start = (px, py)
     return k, out
@@ -102,8 +113,13 @@ def build_table(spec=SPEC, workers: int = 1, log=print) -> dict:
 def write_table(table: dict, path: Path = FILE) -> None:
     spec = table["spec"]
     with atomic_path(path) as tmp:
-        np.savez_compressed(tmp, version=np.array(table["version"]), values=table["values"],
-                            spec_keys=np.array(list(spec)), spec_values=np.array([str(spec[k]) for k in spec]))
+        np.savez_compressed(
+            tmp,
+            version=np.array(table["version"]),
+            values=table["values"],
+            spec_keys=np.array(list(spec)),
+            spec_values=np.array([str(spec[k]) for k in spec]),
+        )
 
 
 def _spec_of(f) -> dict:
@@ -119,15 +135,17 @@ def load_table(path: Path | str = FILE) -> tuple:
             spec = _spec_of(f)
             values = np.ascontiguousarray(f["values"])
     except (OSError, KeyError, ValueError) as e:
-        raise InputError(f"creep table '{path}': cannot be read ({e}); rebuild it with "
-                         f"'python -m wpfts.contact.build_table'") from e
+        raise InputError(
+            f"creep table '{path}': cannot be read ({e}); rebuild it with 'python -m wpfts.contact.build_table'"
+        ) from e
     expected = {k: str(v) for k, v in SPEC.items()}
     if version != VERSION or spec != expected:
-        raise InputError(f"creep table '{path}': version {version!r} with definition {spec} does not match the "
-                         f"generator's {VERSION!r} {expected}; rebuild it with 'python -m wpfts.contact.build_table'")
+        raise InputError(
+            f"creep table '{path}': version {version!r} with definition {spec} does not match the "
+            f"generator's {VERSION!r} {expected}; rebuild it with 'python -m wpfts.contact.build_table'"
+        )
     lab, th, psi, u = axes()
-    par = np.array([lab[0], lab[1] - lab[0], th[1] - th[0], psi[1] - psi[0], u[1] - u[0], SPEC["r0"], 0.0,
-                    SPEC["nu"]])
+    par = np.array([lab[0], lab[1] - lab[0], th[1] - th[0], psi[1] - psi[0], u[1] - u[0], SPEC["r0"], 0.0, SPEC["nu"]])
     return values, par
 
 

@@ -132,12 +132,14 @@ def suspension_forces(x, V, vehicle, work, elforce):
             if ad > bump[0, 0]:
                 if ad >= bump[nbt - 1, 0]:
                     f = bump[nbt - 1, 1] + (ad - bump[nbt - 1, 0]) * (bump[nbt - 1, 1] - bump[nbt - 2, 1]) / (
-                        bump[nbt - 1, 0] - bump[nbt - 2, 0])
+                        bump[nbt - 1, 0] - bump[nbt - 2, 0]
+                    )
                 else:
                     for k in range(nbt - 1):
                         if ad < bump[k + 1, 0]:
                             f = bump[k, 1] + (ad - bump[k, 0]) * (bump[k + 1, 1] - bump[k, 1]) / (
-                                bump[k + 1, 0] - bump[k, 0])
+                                bump[k + 1, 0] - bump[k, 0]
+                            )
                             break
             Fx = 0.0
             Fz = 0.0

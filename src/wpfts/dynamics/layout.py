@@ -75,8 +75,7 @@ NR_F = 10
 # the first seven patch fields are the same in both models (wpfts.dynamics.patch.record_creep writes them)
 assert (R_N, R_FX, R_FY, R_MZ, R_XI, R_ETA, R_SPIN) == (F_N, F_FX, F_FY, F_MZ, F_XI, F_ETA, F_SPIN)
 
-FlexState = namedtuple("FlexState", "q qd spin spin_rate modes mode_rates rail_v rail_v_rates rail_l rail_l_rates "
-                                    "size")
+FlexState = namedtuple("FlexState", "q qd spin spin_rate modes mode_rates rail_v rail_v_rates rail_l rail_l_rates size")
 FlexRecord = namedtuple("FlexRecord", "t s V spin wheel patch size")
 
 
@@ -89,8 +88,19 @@ def flex_state(nb, nw, nm, ntv, ntl):
     modes = spin + 2 * nw
     rail_v = modes + 2 * nw * nm
     rail_l = rail_v + 4 * ntv
-    return FlexState(0, nb * NQ, spin, spin + nw, modes, modes + nw * nm, rail_v, rail_v + 2 * ntv, rail_l,
-                     rail_l + 2 * ntl, rail_l + 4 * ntl)
+    return FlexState(
+        0,
+        nb * NQ,
+        spin,
+        spin + nw,
+        modes,
+        modes + nw * nm,
+        rail_v,
+        rail_v + 2 * ntv,
+        rail_l,
+        rail_l + 2 * ntl,
+        rail_l + 4 * ntl,
+    )
 
 
 @njit(cache=True, inline="always")

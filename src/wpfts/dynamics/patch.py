@@ -15,8 +15,24 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from wpfts.dynamics.layout import (CT_A1, CT_ARM, CT_B1, CT_COS, CT_GAP, CT_KH, CT_PRESENT, CT_R, CT_SIN, F_ETA,
-                                   F_FX, F_FY, F_MZ, F_N, F_SPIN, F_XI)
+from wpfts.dynamics.layout import (
+    CT_A1,
+    CT_ARM,
+    CT_B1,
+    CT_COS,
+    CT_GAP,
+    CT_KH,
+    CT_PRESENT,
+    CT_R,
+    CT_SIN,
+    F_ETA,
+    F_FX,
+    F_FY,
+    F_MZ,
+    F_N,
+    F_SPIN,
+    F_XI,
+)
 
 
 @njit(cache=True, inline="always")

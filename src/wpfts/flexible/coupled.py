@@ -16,9 +16,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from wpfts.assess.usfd import STEEL_DENSITY, usfd_wear_rate
-from wpfts.errors import InputError
 from wpfts.dynamics import layout as K
 from wpfts.dynamics import rk4
+from wpfts.errors import InputError
 from wpfts.flexible.equations import FlexModel, FlexParts, RailModes, new_scratch
 from wpfts.flexible.oor import OOR
 from wpfts.flexible.track import TrackParameters, track_plane
@@ -34,13 +34,13 @@ SIDES = ("right", "left")
 def wheel_field(rec: np.ndarray, nw: int, j: int) -> np.ndarray:
     """(n, wheelset, side) per-wheel field j (layout.W_*) of records rec (n, record size)."""
     o = K.flex_record(nw).wheel
-    return rec[:, o: o + nw * 2 * K.NW_F].reshape(-1, nw, 2, K.NW_F)[..., j]
+    return rec[:, o : o + nw * 2 * K.NW_F].reshape(-1, nw, 2, K.NW_F)[..., j]
 
 
 def patch_field(rec: np.ndarray, nw: int, j: int) -> np.ndarray:
     """(n, wheelset, side, slot) per-patch field j (layout.R_*) of records rec (n, record size)."""
     o = K.flex_record(nw).patch
-    return rec[:, o: o + nw * 4 * K.NR_F].reshape(-1, nw, 2, 2, K.NR_F)[..., j]
+    return rec[:, o : o + nw * 4 * K.NR_F].reshape(-1, nw, 2, 2, K.NR_F)[..., j]
 
 
 @dataclass
@@ -63,14 +63,19 @@ class RDSettings:
     @classmethod
     def from_config(cls, rd: dict, vehicle: dict) -> "RDSettings":
         speed = rd.get("speed_kmh") or vehicle.get("speed_kmh", 200.0)
-        return cls(speed=float(speed) / 3.6, revolutions=float(rd.get("revolutions", 10)),
-                   settle_m=float(rd.get("settle_m", 4.0)),
-                   oor_ramp_m=float(rd.get("oor_ramp_m", 2.0)), dt=float(rd.get("dt_s", 8e-5)),
-                   wheelset_f_max=float(rd.get("wheelset_f_max_hz", 1280.0)),
-                   track_f_max=float(rd.get("track_f_max_hz", 600.0)),
-                   wheelset_damping=float(rd.get("wheelset_damping_ratio", 0.01)),
-                   contact_damping=float(rd.get("contact_damping_kNs_per_m", 0.0)) * 1e3,
-                   bins=int(rd.get("bins", 720)), margin_m=float(rd.get("margin_m", 6.0)))
+        return cls(
+            speed=float(speed) / 3.6,
+            revolutions=float(rd.get("revolutions", 10)),
+            settle_m=float(rd.get("settle_m", 4.0)),
+            oor_ramp_m=float(rd.get("oor_ramp_m", 2.0)),
+            dt=float(rd.get("dt_s", 8e-5)),
+            wheelset_f_max=float(rd.get("wheelset_f_max_hz", 1280.0)),
+            track_f_max=float(rd.get("track_f_max_hz", 600.0)),
+            wheelset_damping=float(rd.get("wheelset_damping_ratio", 0.01)),
+            contact_damping=float(rd.get("contact_damping_kNs_per_m", 0.0)) * 1e3,
+            bins=int(rd.get("bins", 720)),
+            margin_m=float(rd.get("margin_m", 6.0)),
+        )
 
     def check(self):
         bad = []
@@ -122,7 +127,7 @@ class RFResult:
 
     @property
     def beta(self):
-        return self.rec[:, 3: 3 + 2 * self.nw: 2]
+        return self.rec[:, 3 : 3 + 2 * self.nw : 2]
 
     def wheel(self, j: int) -> np.ndarray:
         """(n, wheelset, side) per-wheel field j (layout.W_*)."""
@@ -136,20 +141,35 @@ class RFResult:
 class RigidFlexibleRun:
     """The vehicle with flexible wheelsets on the flexible track, ready to integrate."""
 
-    def __init__(self, model: VehicleModel, wrt: WheelRailTable, settings: RunSettings, rd: RDSettings,
-                 wheelset: WheelsetFE, track: TrackParameters, oor: OOR):
+    def __init__(
+        self,
+        model: VehicleModel,
+        wrt: WheelRailTable,
+        settings: RunSettings,
+        rd: RDSettings,
+        wheelset: WheelsetFE,
+        track: TrackParameters,
+        oor: OOR,
+    ):
         self.rd = rd.check()
         self.model, self.wrt = model, wrt
-        st = RunSettings(**{**settings.__dict__, "dt": rd.dt, "contact_damping": rd.contact_damping,
-                            "output_hz": 1.0 / (rd.dt * rd.record_every)})
+        st = RunSettings(
+            **{
+                **settings.__dict__,
+                "dt": rd.dt,
+                "contact_damping": rd.contact_damping,
+                "output_hz": 1.0 / (rd.dt * rd.record_every),
+            }
+        )
         xw = model.bodies[model.ws, K.B_X]
         self.r0 = float(wrt.r_ref)
         self.distance = rd.settle_m + rd.revolutions * 2 * np.pi * self.r0 * 1.01 + 0.2
         span = float(xw.max() - xw.min())
         L = 2 * rd.margin_m + span + self.distance
         s_start = rd.margin_m - float(xw.min())
-        self.sim = Simulation(model, wrt, track_arrays(None, None, length=L + 2.0), rd.speed, settings=st,
-                              s_start=s_start)
+        self.sim = Simulation(
+            model, wrt, track_arrays(None, None, length=L + 2.0), rd.speed, settings=st, s_start=s_start
+        )
         # the wheelsets' rotation is this model's own state (β, with the OOR angle): their pitch slot stays fixed
         self.sim.bodies[model.ws, K.B_PITCH] = K.PITCH_FIXED
         # wheelset modes and where the contacts and the primary suspension act on them
@@ -161,7 +181,7 @@ class RigidFlexibleRun:
             wn = [names["wheel_right"], names["wheel_left"]]
         except KeyError as e:
             raise InputError("wheelset file: needs lumped bodies named wheel_right and wheel_left") from e
-        self.wsh = np.ascontiguousarray(np.stack([Vm[n * DOF: (n + 1) * DOF] for n in wn]))
+        self.wsh = np.ascontiguousarray(np.stack([Vm[n * DOF : (n + 1) * DOF] for n in wn]))
         self.wom = 2 * np.pi * f
         ne = model.eli.shape[0]
         self.esh = np.zeros((ne, 3, f.size))
@@ -185,10 +205,19 @@ class RigidFlexibleRun:
         self.oor_source = oor.source
         self.wyn = np.array([wheelset.x[n] for n in wn])  # lateral positions of the wheel nodes (+ right)
         sa = self.sim.arrays
-        flex = FlexParts(self.wsh, self.wyn, self.wom, rd.wheelset_damping, self.esh, self.elws,
-                         RailModes(tv.shapes, 2 * np.pi * tv.f, np.ascontiguousarray(tv.C)),
-                         RailModes(tl.shapes, 2 * np.pi * tl.f, np.ascontiguousarray(tl.C)), tv.h, self.oor,
-                         rd.oor_ramp_m)
+        flex = FlexParts(
+            self.wsh,
+            self.wyn,
+            self.wom,
+            rd.wheelset_damping,
+            self.esh,
+            self.elws,
+            RailModes(tv.shapes, 2 * np.pi * tv.f, np.ascontiguousarray(tv.C)),
+            RailModes(tl.shapes, 2 * np.pi * tl.f, np.ascontiguousarray(tl.C)),
+            tv.h,
+            self.oor,
+            rd.oor_ramp_m,
+        )
         self.arrays = FlexModel(sa.vehicle, sa.track, sa.contact, sa.law, sa.par, flex)
         self.scratch = new_scratch(self.arrays)
         self.layout = K.flex_state(model.nb, model.nw, f.size, tv.n, tl.n)
@@ -215,10 +244,12 @@ class RigidFlexibleRun:
         dx, st, rec0 = self.derivative(record=True)  # the rigid static state (all modal coordinates 0)
         if st != K.OK:
             raise InputError(f"rigid–flexible model: the static state is not in contact ({STATUS[st]})")
-        for start, n, w in ((o.modes, nw * nm, np.tile(self.wom, nw)),
-                            (o.rail_v, 2 * tv.n, np.tile(2 * np.pi * tv.f, 2)),
-                            (o.rail_l, 2 * tl.n, np.tile(2 * np.pi * tl.f, 2))):
-            self.state[start: start + n] = dx[start + n: start + 2 * n] / w**2
+        for start, n, w in (
+            (o.modes, nw * nm, np.tile(self.wom, nw)),
+            (o.rail_v, 2 * tv.n, np.tile(2 * np.pi * tv.f, 2)),
+            (o.rail_l, 2 * tl.n, np.tile(2 * np.pi * tl.f, 2)),
+        ):
+            self.state[start : start + n] = dx[start + n : start + 2 * n] / w**2
         # each wheelset's height such that its two wheels carry the rigid static loads again (secant
         # iterations; the rails' deflection and the axle's static bending and camber change the penetration)
         N0 = self._wheel_loads(rec0).sum(axis=1)
@@ -260,8 +291,9 @@ class RigidFlexibleRun:
         t0 = time.perf_counter()
         while done < n_total:
             n = min(chunk, n_total - done)
-            status, steps, made = rk4.integrate(self.state, self.t, n, rd.dt, rd.record_every, rec[j:], self.arrays,
-                                                self.scratch)
+            status, steps, made = rk4.integrate(
+                self.state, self.t, n, rd.dt, rd.record_every, rec[j:], self.arrays, self.scratch
+            )
             j += made
             done += steps
             self.t += steps * rd.dt
@@ -271,14 +303,24 @@ class RigidFlexibleRun:
                 log(self.t)
         wall = time.perf_counter() - t0
         reason = "completed" if status == K.OK else f"{STATUS[status]} at t = {self.t:.4f} s"
-        meta = dict(speed=rd.speed, dt=rd.dt, revolutions=rd.revolutions, settle_m=rd.settle_m,
-                    wheelset_modes=int(self.wom.size), wheelset_f_max=rd.wheelset_f_max,
-                    track_modes_vertical=int(self.track_modes["vertical"].n),
-                    track_modes_lateral=int(self.track_modes["lateral"].n), track_f_max=rd.track_f_max,
-                    track_length=float(self.track_fe["vertical"].x[-1]), n_state=int(self.n_state),
-                    oor_file=self.oor_source, track_modes_s=self.t_modes)
-        return RFResult(rec[:j], self.model.nw, self.r0, self.sim.s_start, rd, self.oor, STATUS[status], reason,
-                        wall, meta)
+        meta = dict(
+            speed=rd.speed,
+            dt=rd.dt,
+            revolutions=rd.revolutions,
+            settle_m=rd.settle_m,
+            wheelset_modes=int(self.wom.size),
+            wheelset_f_max=rd.wheelset_f_max,
+            track_modes_vertical=int(self.track_modes["vertical"].n),
+            track_modes_lateral=int(self.track_modes["lateral"].n),
+            track_f_max=rd.track_f_max,
+            track_length=float(self.track_fe["vertical"].x[-1]),
+            n_state=int(self.n_state),
+            oor_file=self.oor_source,
+            track_modes_s=self.t_modes,
+        )
+        return RFResult(
+            rec[:j], self.model.nw, self.r0, self.sim.s_start, rd, self.oor, STATUS[status], reason, wall, meta
+        )
 
 
 def circumferential_wear(res: RFResult) -> dict:
@@ -340,18 +382,30 @@ def radial_deviation(res: RFResult) -> dict:
     rd_wheel = np.abs(dev).max(axis=2) * 1e9  # (nw, 2) nm
     k, side = np.unravel_index(int(np.argmax(rd_wheel)), rd_wheel.shape)
     final = res.oor - dev
-    row = {"RD": float(rd_wheel.max()), "RD_mean": float(rd_wheel.mean()),
-           "RD_pp": float((dev.max(axis=2) - dev.min(axis=2)).max() * 1e9),
-           "RD_wheel": f"wheelset{k + 1}_{SIDES[side]}", "wear_mean_nm": float(w["wear"].mean() * 1e9),
-           "oor_initial_um": float(np.abs(res.oor).max() * 1e6),
-           "oor_final_um": float(np.abs(final).max() * 1e6),
-           "mass_removed_mg": float(w["mass"].sum() * 1e6)}
+    row = {
+        "RD": float(rd_wheel.max()),
+        "RD_mean": float(rd_wheel.mean()),
+        "RD_pp": float((dev.max(axis=2) - dev.min(axis=2)).max() * 1e9),
+        "RD_wheel": f"wheelset{k + 1}_{SIDES[side]}",
+        "wear_mean_nm": float(w["wear"].mean() * 1e9),
+        "oor_initial_um": float(np.abs(res.oor).max() * 1e6),
+        "oor_final_um": float(np.abs(final).max() * 1e6),
+        "mass_removed_mg": float(w["mass"].sum() * 1e6),
+    }
     for kk in range(res.nw):
         for ss in range(2):
             row[f"RD_ws{kk + 1}_{SIDES[ss]}"] = float(rd_wheel[kk, ss])
     return dict(row=row, wear=w, deviation=dev, final=final, worst=(int(k), int(side)))
 
 
-UNITS = {"RD": "nm", "RD_mean": "nm", "RD_pp": "nm", "wear_mean_nm": "nm", "oor_initial_um": "µm",
-         "oor_final_um": "µm", "mass_removed_mg": "mg", "rd_wall_time": "s",
-         **{f"RD_ws{k}_{s}": "nm" for k in range(1, 5) for s in SIDES}}
+UNITS = {
+    "RD": "nm",
+    "RD_mean": "nm",
+    "RD_pp": "nm",
+    "wear_mean_nm": "nm",
+    "oor_initial_um": "µm",
+    "oor_final_um": "µm",
+    "mass_removed_mg": "mg",
+    "rd_wall_time": "s",
+    **{f"RD_ws{k}_{s}": "nm" for k in range(1, 5) for s in SIDES},
+}

@@ -21,13 +21,44 @@ from collections import namedtuple
 import numpy as np
 from numba import njit
 
+from wpfts.contact.creep import creep_kernel
 from wpfts.dynamics import rk4
 from wpfts.dynamics.bodies import accelerations, lookup, suspension_forces, track_frames
-from wpfts.dynamics.layout import (B_APPROACH, B_IY, B_R0, B_X, DERAILED, NQ, NR_F, NW_F, OK, P_ACC, P_G, P_S0,
-                                   P_V0, P_YMAX, R_A, R_B, R_TG, W_DR, W_VR, W_WR, W_Y, flex_record, flex_state)
-from wpfts.contact.creep import creep_kernel
-from wpfts.dynamics.patch import (apply_to_wheelset, normal_force, patch_geometry, record_creep, semi_axes,
-                                  slot_present, table_row, track_frame_force)
+from wpfts.dynamics.layout import (
+    B_APPROACH,
+    B_IY,
+    B_R0,
+    B_X,
+    DERAILED,
+    NQ,
+    NR_F,
+    NW_F,
+    OK,
+    P_ACC,
+    P_G,
+    P_S0,
+    P_V0,
+    P_YMAX,
+    R_A,
+    R_B,
+    R_TG,
+    W_DR,
+    W_VR,
+    W_WR,
+    W_Y,
+    flex_record,
+    flex_state,
+)
+from wpfts.dynamics.patch import (
+    apply_to_wheelset,
+    normal_force,
+    patch_geometry,
+    record_creep,
+    semi_axes,
+    slot_present,
+    table_row,
+    track_frame_force,
+)
 
 #: the modes of one rail plane (right and left rail alike): nodal shapes ``shapes[node, 0/1 (displacement,
 #: slope), mode]`` on the grid of the parts' ``rail_h``, circular frequencies ω and the modal damping matrix
@@ -38,8 +69,10 @@ RailModes = namedtuple("RailModes", "shapes omega damping")
 #: ``axlebox_shapes[element, 3, mode]`` and ``element_wheelset[element]`` (−1: not on a wheelset), the vertical
 #: and lateral :class:`RailModes`, the rail node spacing ``rail_h`` (m), ``oor[nw, side, bins]`` (m) and the
 #: out-of-roundness fade-in length ``oor_ramp`` (m)
-FlexParts = namedtuple("FlexParts", "wheel_shapes wheel_y wheel_omega wheel_zeta axlebox_shapes element_wheelset "
-                                    "rail_v rail_l rail_h oor oor_ramp")
+FlexParts = namedtuple(
+    "FlexParts",
+    "wheel_shapes wheel_y wheel_omega wheel_zeta axlebox_shapes element_wheelset rail_v rail_l rail_h oor oor_ramp",
+)
 
 #: the rigid–flexible model: the rigid model's parts (see :class:`wpfts.vehicle.equations.RigidModel`) and
 #: the :class:`FlexParts`
@@ -55,8 +88,16 @@ def scratch_size(nb, ne, nw, nm, ntv, ntl):
 def new_scratch(model) -> np.ndarray:
     """The scratch of :func:`rhs` for ``model``."""
     f, v = model.flex, model.vehicle
-    return np.empty(scratch_size(v.bodies.shape[0], v.elements.shape[0], v.wheelsets.shape[0], f.wheel_omega.size,
-                                 f.rail_v.omega.size, f.rail_l.omega.size))
+    return np.empty(
+        scratch_size(
+            v.bodies.shape[0],
+            v.elements.shape[0],
+            v.wheelsets.shape[0],
+            f.wheel_omega.size,
+            f.rail_v.omega.size,
+            f.rail_l.omega.size,
+        )
+    )
 
 
 @njit(cache=True)
@@ -160,8 +201,9 @@ def _axlebox_forces(elforce, flex, Qw, nm):
         if k < 0:
             continue
         for j in range(nm):
-            Qw[k * nm + j] += (elforce[3 * e] * esh[e, 0, j] + elforce[3 * e + 1] * esh[e, 1, j]
-                               + elforce[3 * e + 2] * esh[e, 2, j])
+            Qw[k * nm + j] += (
+                elforce[3 * e] * esh[e, 0, j] + elforce[3 * e + 1] * esh[e, 1, j] + elforce[3 * e + 2] * esh[e, 2, j]
+            )
 
 
 @njit(cache=True, inline="always")
@@ -205,14 +247,18 @@ def _scratch_views(scratch, nb, ne, nw, nm, ntv, ntl):
     and lateral rail modes; zeroed) and the rail mode shapes and slopes under the current wheelset."""
     o = 6 * nb + NQ * nb
     work = scratch[:o]  # track frames and force slots, set by track_frames
-    elforce = scratch[o: o + 3 * ne]  # every entry written by suspension_forces
+    elforce = scratch[o : o + 3 * ne]  # every entry written by suspension_forces
     o += 3 * ne
-    Q = scratch[o: o + nw + nw * nm + 2 * ntv + 2 * ntl]
+    Q = scratch[o : o + nw + nw * nm + 2 * ntv + 2 * ntl]
     Q[:] = 0.0
     o += Q.size
-    Qs = (Q[:nw], Q[nw: nw + nw * nm], Q[nw + nw * nm: nw + nw * nm + 2 * ntv], Q[nw + nw * nm + 2 * ntv:])
-    shapes = (scratch[o: o + ntv], scratch[o + ntv: o + 2 * ntv], scratch[o + 2 * ntv: o + 2 * ntv + ntl],
-              scratch[o + 2 * ntv + ntl: o + 2 * ntv + 2 * ntl])
+    Qs = (Q[:nw], Q[nw : nw + nw * nm], Q[nw + nw * nm : nw + nw * nm + 2 * ntv], Q[nw + nw * nm + 2 * ntv :])
+    shapes = (
+        scratch[o : o + ntv],
+        scratch[o + ntv : o + 2 * ntv],
+        scratch[o + 2 * ntv : o + 2 * ntv + ntl],
+        scratch[o + 2 * ntv + ntl : o + 2 * ntv + 2 * ntl],
+    )
     return work, elforce, Qs, shapes
 
 
@@ -300,12 +346,15 @@ def _contacts(x, V, s, model, work, Qs, shapes, rec, record):
                 # the wheel's elastic camber turns it about its own centre (lateral position wheel_y): like
                 # the rigid roll, through the contact's lever about that centre and its radius
                 lever = sg_ * arm - flex.wheel_y[side]
-                delta = (cg * (Dzs + sg_ * arm * Dp - gap) - sg_ * sn * r * Dp
-                         + cg * lever * cam - sg_ * sn * r * cam)
+                delta = cg * (Dzs + sg_ * arm * Dp - gap) - sg_ * sn * r * Dp + cg * lever * cam - sg_ * sn * r * cam
                 if delta <= 0.0:
                     continue
-                deltad = (cg * (Dzsd + sg_ * arm * Dpd - gaps * yreld) - sg_ * sn * r * Dpd
-                          + cg * lever * camd - sg_ * sn * r * camd)
+                deltad = (
+                    cg * (Dzsd + sg_ * arm * Dpd - gaps * yreld)
+                    - sg_ * sn * r * Dpd
+                    + cg * lever * camd
+                    - sg_ * sn * r * camd
+                )
                 at = (i, tt, side, slot)
                 N = normal_force(ctab, contact.damping, at, delta, deltad)
                 if N <= 0.0:
@@ -321,9 +370,11 @@ def _contacts(x, V, s, model, work, Qs, shapes, rec, record):
                 apply_to_wheelset(work, 6 * nb + ib, (Fx, Fy, Fz, Mc), sg_, arm, r, cg)
                 Qsp[k] -= r0 * Fx
                 for j in range(nm):
-                    Qw[k * nm + j] += (Fx * (wsh[side, 1, j] + r0 * wsh[side, 5, j])
-                                       + Fy * (wsh[side, 0, j] - r * wsh[side, 4, j])
-                                       + Fz * (wsh[side, 3, j] + lever * wsh[side, 4, j]))
+                    Qw[k * nm + j] += (
+                        Fx * (wsh[side, 1, j] + r0 * wsh[side, 5, j])
+                        + Fy * (wsh[side, 0, j] - r * wsh[side, 4, j])
+                        + Fz * (wsh[side, 3, j] + lever * wsh[side, 4, j])
+                    )
                 for j in range(ntv):
                     Qtv[side * ntv + j] -= Fz * phv[j]
                 for j in range(ntl):

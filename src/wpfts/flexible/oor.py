@@ -49,8 +49,10 @@ def read_oor(path: str | Path | None = None) -> OOR:
     if peak > 5.0:
         raise InputError(f"OOR file '{path}': |Δr| above 5 mm is not out-of-roundness (values are in mm)")
     if 0 < peak < 1e-3:
-        raise InputError(f"OOR file '{path}': the largest |Δr| is {peak:.3g} mm, below any measured out-of-"
-                         "roundness; the file looks like it holds metres in millimetre columns")
+        raise InputError(
+            f"OOR file '{path}': the largest |Δr| is {peak:.3g} mm, below any measured out-of-"
+            "roundness; the file looks like it holds metres in millimetre columns"
+        )
     dr = np.vstack([right, left]) * 1e-3
     thr = np.radians(th)
     # remove the circumferential mean (periodic trapezoid)

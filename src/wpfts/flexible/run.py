@@ -15,24 +15,36 @@ from wpfts.profiles.profile import Profile
 from wpfts.vehicle.run import vehicle_on_rails
 
 
-def prepare_rd_run(wheel: Profile, track_params: dict, contact: dict, vehicle: dict, geometry: dict | None,
-                   rd: dict | None) -> RigidFlexibleRun:
+def prepare_rd_run(
+    wheel: Profile, track_params: dict, contact: dict, vehicle: dict, geometry: dict | None, rd: dict | None
+) -> RigidFlexibleRun:
     """The rigid–flexible model of ``wheel`` (both wheels) on the configured rails (config sections as in
     the workflow: TRACK_PARAMS, contact, vehicle, geometry, rd)."""
     rd = rd or {}
     model, wrt, settings = vehicle_on_rails(wheel, track_params, contact, vehicle, geometry)
-    return RigidFlexibleRun(model, wrt, settings, RDSettings.from_config(rd, vehicle),
-                            load_wheelset(rd.get("wheelset_file") or WHEELSET_FILE), load_track(rd.get("track_file")),
-                            read_oor(rd.get("oor_file")))
+    return RigidFlexibleRun(
+        model,
+        wrt,
+        settings,
+        RDSettings.from_config(rd, vehicle),
+        load_wheelset(rd.get("wheelset_file") or WHEELSET_FILE),
+        load_track(rd.get("track_file")),
+        read_oor(rd.get("oor_file")),
+    )
 
 
 def rd_row(run: RigidFlexibleRun, log=None) -> tuple[dict, object, dict | None]:
     """Run and evaluate: (Parquet row with RD, its components, status and reason; the run; the RD details
     or None when the run ended early — then RD is NaN and the reason says why)."""
     res = run.run(log=log)
-    base = {"rd_status": res.status, "rd_reason": res.reason, "rd_wall_time": res.wall_time,
-            "rd_wheelset_modes": res.meta["wheelset_modes"], "rd_track_modes_vertical": res.meta["track_modes_vertical"],
-            "rd_track_modes_lateral": res.meta["track_modes_lateral"]}
+    base = {
+        "rd_status": res.status,
+        "rd_reason": res.reason,
+        "rd_wall_time": res.wall_time,
+        "rd_wheelset_modes": res.meta["wheelset_modes"],
+        "rd_track_modes_vertical": res.meta["track_modes_vertical"],
+        "rd_track_modes_lateral": res.meta["track_modes_lateral"],
+    }
     if res.status != "ok":
         return {"RD": np.nan, **base}, res, None
     try:

@@ -23,8 +23,7 @@ from scipy.linalg import eigh
 from threadpoolctl import threadpool_limits
 
 from wpfts.errors import InputError
-from wpfts.files import read_yaml
-from wpfts.files import RESOURCES
+from wpfts.files import RESOURCES, read_yaml
 from wpfts.flexible.wheelset import _beam_plane
 
 DEFAULT_FILE = RESOURCES / "track" / "ballasted_track.yaml"
@@ -45,8 +44,16 @@ class TrackParameters:
     ballast: dict
 
     def check(self, source="track parameters"):
-        vals = [self.E, self.G, self.mass_per_m, self.area, self.spacing, self.sleeper_mass,
-                *self.I.values(), *self.kappa.values()]
+        vals = [
+            self.E,
+            self.G,
+            self.mass_per_m,
+            self.area,
+            self.spacing,
+            self.sleeper_mass,
+            *self.I.values(),
+            *self.kappa.values(),
+        ]
         if not all(np.isfinite(v) and v > 0 for v in vals):
             raise InputError(f"{source}: rail, sleeper and section values must be finite and > 0")
         for name, d in (("pad", self.pad), ("ballast", self.ballast)):
@@ -68,12 +75,17 @@ def load_track(path: str | Path | None = None) -> TrackParameters:
         raw = read_yaml(path, "track file")
         r, s, p, b = raw["rail"], raw["sleepers"], raw["pad"], raw["ballast"]
         par = TrackParameters(
-            E=v(r["E"]), G=v(r["G"]), mass_per_m=v(r["mass_per_m"]), area=v(r["area"]),
+            E=v(r["E"]),
+            G=v(r["G"]),
+            mass_per_m=v(r["mass_per_m"]),
+            area=v(r["area"]),
             I={"vertical": v(r["I_vertical"]), "lateral": v(r["I_lateral"])},
             kappa={"vertical": v(r["shear_coefficient_vertical"]), "lateral": v(r["shear_coefficient_lateral"])},
-            spacing=v(s["spacing"]), sleeper_mass=v(s["half_mass"]),
+            spacing=v(s["spacing"]),
+            sleeper_mass=v(s["half_mass"]),
             pad={pl: (v(p[f"k_{pl}"]), v(p[f"c_{pl}"])) for pl in PLANES},
-            ballast={pl: (v(b[f"k_{pl}"]), v(b[f"c_{pl}"])) for pl in PLANES})
+            ballast={pl: (v(b[f"k_{pl}"]), v(b[f"c_{pl}"])) for pl in PLANES},
+        )
     except InputError:
         raise
     except (KeyError, TypeError, ValueError, IndexError) as e:
@@ -155,7 +167,7 @@ class TrackPlaneFE:
         f = np.zeros(self.K.shape[0])
         f[i] = force
         u = spla.spsolve(self.K.tocsc(), f)
-        return u[: self.n_rail: 2]
+        return u[: self.n_rail : 2]
 
 
 def track_plane(par: TrackParameters, plane: str, length: float, per_bay: int = 4) -> TrackPlaneFE:
@@ -207,9 +219,10 @@ def track_plane(par: TrackParameters, plane: str, length: float, per_bay: int = 
     R, Cc = np.concatenate(rows), np.concatenate(cols)
     K = sp.csr_matrix((np.concatenate(kv), (R, Cc)), shape=(ndof, ndof))
     M = sp.csr_matrix((np.concatenate(mv), (R, Cc)), shape=(ndof, ndof))
-    C = sp.csr_matrix((np.concatenate([cp * pad_pattern, cbal * one]), (np.concatenate([pr, ss]),
-                                                                         np.concatenate([pc, ss]))),
-                      shape=(ndof, ndof))
+    C = sp.csr_matrix(
+        (np.concatenate([cp * pad_pattern, cbal * one]), (np.concatenate([pr, ss]), np.concatenate([pc, ss]))),
+        shape=(ndof, ndof),
+    )
     return TrackPlaneFE(plane, x, sleeper_nodes, K, M, C)
 
 

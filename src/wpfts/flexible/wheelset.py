@@ -21,8 +21,7 @@ from scipy.linalg import eigh
 from threadpoolctl import threadpool_limits
 
 from wpfts.errors import InputError
-from wpfts.files import read_yaml
-from wpfts.files import RESOURCES
+from wpfts.files import RESOURCES, read_yaml
 
 DOF = 6  # u, v, th_v, w, th_w, phi
 DEFAULT_FILE = RESOURCES / "wheelset" / "passenger_wheelset.yaml"
@@ -60,17 +59,43 @@ class WheelsetFE:
 
 def _beam_plane(EI, kGA, rhoA, rhoI, L):
     phi = 12 * EI / (kGA * L * L)
-    k = EI / (L**3 * (1 + phi)) * np.array([
-        [12, 6 * L, -12, 6 * L],
-        [6 * L, (4 + phi) * L * L, -6 * L, (2 - phi) * L * L],
-        [-12, -6 * L, 12, -6 * L],
-        [6 * L, (2 - phi) * L * L, -6 * L, (4 + phi) * L * L]])
-    m = rhoA * L / 420 * np.array([
-        [156, 22 * L, 54, -13 * L], [22 * L, 4 * L * L, 13 * L, -3 * L * L],
-        [54, 13 * L, 156, -22 * L], [-13 * L, -3 * L * L, -22 * L, 4 * L * L]])
-    m += rhoI / (30 * L) * np.array([
-        [36, 3 * L, -36, 3 * L], [3 * L, 4 * L * L, -3 * L, -L * L],
-        [-36, -3 * L, 36, -3 * L], [3 * L, -L * L, -3 * L, 4 * L * L]])
+    k = (
+        EI
+        / (L**3 * (1 + phi))
+        * np.array(
+            [
+                [12, 6 * L, -12, 6 * L],
+                [6 * L, (4 + phi) * L * L, -6 * L, (2 - phi) * L * L],
+                [-12, -6 * L, 12, -6 * L],
+                [6 * L, (2 - phi) * L * L, -6 * L, (4 + phi) * L * L],
+            ]
+        )
+    )
+    m = (
+        rhoA
+        * L
+        / 420
+        * np.array(
+            [
+                [156, 22 * L, 54, -13 * L],
+                [22 * L, 4 * L * L, 13 * L, -3 * L * L],
+                [54, 13 * L, 156, -22 * L],
+                [-13 * L, -3 * L * L, -22 * L, 4 * L * L],
+            ]
+        )
+    )
+    m += (
+        rhoI
+        / (30 * L)
+        * np.array(
+            [
+                [36, 3 * L, -36, 3 * L],
+                [3 * L, 4 * L * L, -3 * L, -L * L],
+                [-36, -3 * L, 36, -3 * L],
+                [3 * L, -L * L, -3 * L, 4 * L * L],
+            ]
+        )
+    )
     return k, m
 
 
@@ -132,8 +157,10 @@ def load_wheelset(path: str | Path = DEFAULT_FILE, element_length: float = 0.02)
         raw = read_yaml(path, "wheelset file")
         mat = raw["material"]
         sections = [tuple(float(v) for v in s) for s in raw["axle"]]
-        lumped = [(str(b["name"]), float(b["x"]), float(b["mass"]), float(b["polar"]), float(b["diametral"]))
-                  for b in raw["lumped"]]
+        lumped = [
+            (str(b["name"]), float(b["x"]), float(b["mass"]), float(b["polar"]), float(b["diametral"]))
+            for b in raw["lumped"]
+        ]
     except InputError:
         raise
     except (KeyError, TypeError, ValueError) as e:

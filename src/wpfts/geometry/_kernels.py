@@ -152,26 +152,36 @@ def solve_roll(sR, zR, dzR, r0R, sL, zL, dzL, r0L, b, yw, psi, Y0R, dYR, ZrR, Y0
     on [phi_guess - 0.01, phi_guess + 0.01] widened to ±0.1 rad if needed. Returns (phi, ok)."""
     h = 0.01
     a, bb = phi_guess - h, phi_guess + h
-    fa = side_min(sR, zR, dzR, 1.0, b, r0R, yw, a, psi, False, Y0R, dYR, ZrR, c)[0] - \
-        side_min(sL, zL, dzL, -1.0, b, r0L, yw, a, psi, True, Y0L, dYL, ZrL, c)[0]
-    fb = side_min(sR, zR, dzR, 1.0, b, r0R, yw, bb, psi, False, Y0R, dYR, ZrR, c)[0] - \
-        side_min(sL, zL, dzL, -1.0, b, r0L, yw, bb, psi, True, Y0L, dYL, ZrL, c)[0]
+    fa = (
+        side_min(sR, zR, dzR, 1.0, b, r0R, yw, a, psi, False, Y0R, dYR, ZrR, c)[0]
+        - side_min(sL, zL, dzL, -1.0, b, r0L, yw, a, psi, True, Y0L, dYL, ZrL, c)[0]
+    )
+    fb = (
+        side_min(sR, zR, dzR, 1.0, b, r0R, yw, bb, psi, False, Y0R, dYR, ZrR, c)[0]
+        - side_min(sL, zL, dzL, -1.0, b, r0L, yw, bb, psi, True, Y0L, dYL, ZrL, c)[0]
+    )
     tries = 0
     while fa * fb > 0.0 and tries < 8:
         h *= 2.0
         a, bb = phi_guess - h, phi_guess + h
-        fa = side_min(sR, zR, dzR, 1.0, b, r0R, yw, a, psi, False, Y0R, dYR, ZrR, c)[0] - \
-            side_min(sL, zL, dzL, -1.0, b, r0L, yw, a, psi, True, Y0L, dYL, ZrL, c)[0]
-        fb = side_min(sR, zR, dzR, 1.0, b, r0R, yw, bb, psi, False, Y0R, dYR, ZrR, c)[0] - \
-            side_min(sL, zL, dzL, -1.0, b, r0L, yw, bb, psi, True, Y0L, dYL, ZrL, c)[0]
+        fa = (
+            side_min(sR, zR, dzR, 1.0, b, r0R, yw, a, psi, False, Y0R, dYR, ZrR, c)[0]
+            - side_min(sL, zL, dzL, -1.0, b, r0L, yw, a, psi, True, Y0L, dYL, ZrL, c)[0]
+        )
+        fb = (
+            side_min(sR, zR, dzR, 1.0, b, r0R, yw, bb, psi, False, Y0R, dYR, ZrR, c)[0]
+            - side_min(sL, zL, dzL, -1.0, b, r0L, yw, bb, psi, True, Y0L, dYL, ZrL, c)[0]
+        )
         tries += 1
     if fa * fb > 0.0:
         return phi_guess, False
     side = 0
     for _ in range(100):
         m = (a * fb - bb * fa) / (fb - fa)
-        fm = side_min(sR, zR, dzR, 1.0, b, r0R, yw, m, psi, False, Y0R, dYR, ZrR, c)[0] - \
-            side_min(sL, zL, dzL, -1.0, b, r0L, yw, m, psi, True, Y0L, dYL, ZrL, c)[0]
+        fm = (
+            side_min(sR, zR, dzR, 1.0, b, r0R, yw, m, psi, False, Y0R, dYR, ZrR, c)[0]
+            - side_min(sL, zL, dzL, -1.0, b, r0L, yw, m, psi, True, Y0L, dYL, ZrL, c)[0]
+        )
         if abs(fm) < 1e-15 or abs(bb - a) < 1e-13:
             return m, True
         if fm * fb > 0.0:
@@ -204,8 +214,9 @@ def table_kernel(y, order, roll, sR, zR, dzR, r0R, sL, zL, dzL, r0L, b, psi, Y0R
         yw = y[j]
         if roll:
             g0 = guess_pos if yw >= 0 else guess_neg
-            phi[j], ok[j] = solve_roll(sR, zR, dzR, r0R, sL, zL, dzL, r0L, b, yw, psi, Y0R, dYR, ZrR, Y0L, dYL, ZrL,
-                                       c, g0)
+            phi[j], ok[j] = solve_roll(
+                sR, zR, dzR, r0R, sL, zL, dzL, r0L, b, yw, psi, Y0R, dYR, ZrR, Y0L, dYL, ZrL, c, g0
+            )
             if yw >= 0:
                 guess_pos = phi[j]
             if yw <= 0:

@@ -39,6 +39,8 @@ def lateral_grid(range_mm: float = 15.0, step_mm: float = 0.05) -> np.ndarray:
         raise InputError(f"lateral range {range_mm} mm / step {step_mm} mm: need 0 < range <= 20, 0 < step <= 1")
     n = int(round(range_mm / step_mm))
     return np.round(np.arange(-n, n + 1) * step_mm * 1e-3, 12)
+
+
 COARSE = 20  # coarse scan every COARSE stations (0.1 mm)
 
 
@@ -155,8 +157,9 @@ def _check_fits(y, data, wheelset) -> None:
         )
 
 
-def contact_table(wheelset: Wheelset, rail_right: PlacedRail, rail_left: PlacedRail, y=None, roll: bool = True,
-                  yaw: float = 0.0) -> ContactTable:
+def contact_table(
+    wheelset: Wheelset, rail_right: PlacedRail, rail_left: PlacedRail, y=None, roll: bool = True, yaw: float = 0.0
+) -> ContactTable:
     """Rigid contact quantities for the lateral displacements ``y`` (m; default −15 … 15 mm step 0.05 mm).
 
     ``rail_left`` is given in right-rail orientation (as returned by ``place_rail``) and used mirrored.
@@ -173,8 +176,27 @@ def contact_table(wheelset: Wheelset, rail_right: PlacedRail, rail_left: PlacedR
     b = wheelset.b
     order = np.argsort(np.abs(y), kind="stable")  # from the centre outwards: each roll seeds the next
     phi, ok, gR, fR, gL, fL, g2R, f2R, g2L, f2L = K.table_kernel(
-        y, order, bool(roll), R.s, R.z, R.dz, wheelset.r0_right, L.s, L.z, L.dz, wheelset.r0_left, b, float(yaw),
-        rail_right.Y0, rail_right.dY, rail_right.Z, rail_left.Y0, rail_left.dY, rail_left.Z, COARSE)
+        y,
+        order,
+        bool(roll),
+        R.s,
+        R.z,
+        R.dz,
+        wheelset.r0_right,
+        L.s,
+        L.z,
+        L.dz,
+        wheelset.r0_left,
+        b,
+        float(yaw),
+        rail_right.Y0,
+        rail_right.dY,
+        rail_right.Z,
+        rail_left.Y0,
+        rail_left.dY,
+        rail_left.Z,
+        COARSE,
+    )
     if np.any(gR > 0.5 * K.BIG) or np.any(gL > 0.5 * K.BIG):
         bad = y[(gR > 0.5 * K.BIG) | (gL > 0.5 * K.BIG)]
         raise InputError(
@@ -215,9 +237,17 @@ def contact_table(wheelset: Wheelset, rail_right: PlacedRail, rail_left: PlacedR
     data["roll"] = phi
     data["z"] = 0.5 * (gR + gL)  # Z of the axle centre (down; about −r0): the wheelset lowered onto the rails
     data["converged"] = ok
-    meta = dict(right=wheelset.right.name, left=wheelset.left.name, rail_right=rail_right.rail.name,
-                rail_left=rail_left.rail.name, flange_back=wheelset.flange_back, r0_right=wheelset.r0_right,
-                r0_left=wheelset.r0_left, roll=bool(roll), yaw=float(yaw))
+    meta = dict(
+        right=wheelset.right.name,
+        left=wheelset.left.name,
+        rail_right=rail_right.rail.name,
+        rail_left=rail_left.rail.name,
+        flange_back=wheelset.flange_back,
+        r0_right=wheelset.r0_right,
+        r0_left=wheelset.r0_left,
+        roll=bool(roll),
+        yaw=float(yaw),
+    )
     return ContactTable(y, data, meta)
 
 
@@ -232,11 +262,27 @@ def write_table_h5(table: ContactTable, path: str | os.PathLike, attrs: dict | N
                 v = table[key]
                 ds = g.create_dataset(key, data=v)
                 base = key.rsplit("_", 1)[0] if key.endswith(("_right", "_left")) else key
-                ds.attrs["units"] = units.get(key, {"s": "m", "Y": "m", "y_rail": "m", "r": "m", "x": "m",
-                                                    "tan_gamma": "1", "k_wheel_lat": "1/m", "k_rail_lat": "1/m",
-                                                    "k_wheel_long": "1/m", "gap2": "m", "s2": "m",
-                                                    "tan_gamma2": "1", "r2": "m", "y_rail2": "m",
-                                                    "k_wheel_lat2": "1/m", "k_rail_lat2": "1/m"}.get(base, ""))
+                ds.attrs["units"] = units.get(
+                    key,
+                    {
+                        "s": "m",
+                        "Y": "m",
+                        "y_rail": "m",
+                        "r": "m",
+                        "x": "m",
+                        "tan_gamma": "1",
+                        "k_wheel_lat": "1/m",
+                        "k_rail_lat": "1/m",
+                        "k_wheel_long": "1/m",
+                        "gap2": "m",
+                        "s2": "m",
+                        "tan_gamma2": "1",
+                        "r2": "m",
+                        "y_rail2": "m",
+                        "k_wheel_lat2": "1/m",
+                        "k_rail_lat2": "1/m",
+                    }.get(base, ""),
+                )
             for k, v in {**table.meta, **(attrs or {})}.items():
                 g.attrs[k] = v
 

@@ -23,8 +23,16 @@ class TrackGeometry:
         return contact_table(self.wheelset, self.rail_right, self.rail_left, y=y, roll=roll, yaw=yaw)
 
 
-def track_geometry(wheel: Profile, rail: str, cant="1:40", gauge_mm: float = 1435.0, gauge_depth_mm: float = 14.0,
-                   flange_back_mm: float = 1360.0, r0_mm: float = 460.0, wheel_left: Profile | None = None) -> TrackGeometry:
+def track_geometry(
+    wheel: Profile,
+    rail: str,
+    cant="1:40",
+    gauge_mm: float = 1435.0,
+    gauge_depth_mm: float = 14.0,
+    flange_back_mm: float = 1360.0,
+    r0_mm: float = 460.0,
+    wheel_left: Profile | None = None,
+) -> TrackGeometry:
     """Both wheels ``wheel`` (or ``wheel_left`` on the left) on the rail ``rail`` (name or file) placed by
     cant and gauge point; mm in the arguments as in config and on the command line."""
     placed = place_rail(rail_profile(rail), cant, gauge_mm * 1e-3, gauge_depth_mm * 1e-3)
@@ -36,6 +44,11 @@ def track_params(config: dict) -> dict:
     """The keyword arguments of :func:`track_geometry` from a workflow config (its ``rail`` and ``wheelset``
     sections, mm) — what the workflow's geometry rules, the vehicle runs and the CLI all use."""
     rail, ws = config.get("rail", {}), config.get("wheelset", {})
-    return {"rail": rail.get("profile", "60E2"), "cant": rail.get("cant", "1:40"),
-            "gauge_mm": rail.get("gauge_mm", 1435.0), "gauge_depth_mm": rail.get("gauge_depth_mm", 14.0),
-            "flange_back_mm": ws.get("flange_back_mm", 1360.0), "r0_mm": ws.get("r0_mm", 460.0)}
+    return {
+        "rail": rail.get("profile", "60E2"),
+        "cant": rail.get("cant", "1:40"),
+        "gauge_mm": rail.get("gauge_mm", 1435.0),
+        "gauge_depth_mm": rail.get("gauge_depth_mm", 14.0),
+        "flange_back_mm": ws.get("flange_back_mm", 1360.0),
+        "r0_mm": ws.get("r0_mm", 460.0),
+    }

@@ -34,7 +34,7 @@ def _widths(C, k, p):
 
 
 def _features(X, C, sig):
-    return np.hstack([np.exp(-cdist(X, C) ** 2 / (2 * sig[None, :] ** 2)), np.ones((X.shape[0], 1))])
+    return np.hstack([np.exp(-(cdist(X, C) ** 2) / (2 * sig[None, :] ** 2)), np.ones((X.shape[0], 1))])
 
 
 def _fit(X, y, k, p, lam):
@@ -52,7 +52,7 @@ def _loo_rmse(X, y, k, p, lam):
     for i in idx:
         m = idx != i
         sig, coef = _fit(X[m], y[m], k, p, lam)
-        err[i] = (_features(X[i:i + 1], X[m], sig) @ coef)[0] - y[i]
+        err[i] = (_features(X[i : i + 1], X[m], sig) @ coef)[0] - y[i]
     return float(np.sqrt(np.mean(err**2)))
 
 
@@ -145,8 +145,12 @@ _ARRAYS = ("centres", "widths", "weights", "lower", "upper")
 
 def write_networks(nets: dict[str, RBFNetwork], path: str | os.PathLike, note: str = "") -> None:
     """Write fitted networks {name: network} as JSON (every number as Python's repr: read back exactly)."""
-    doc = {"note": note, "networks": {k: {f: (v.tolist() if f in _ARRAYS else v) for f, v in asdict(n).items()}
-                                      for k, n in nets.items()}}
+    doc = {
+        "note": note,
+        "networks": {
+            k: {f: (v.tolist() if f in _ARRAYS else v) for f, v in asdict(n).items()} for k, n in nets.items()
+        },
+    }
     with atomic_path(path) as tmp:
         tmp.write_text(json.dumps(doc, indent=1))
 
@@ -155,7 +159,9 @@ def read_networks(path: str | os.PathLike) -> dict[str, RBFNetwork]:
     """The networks written by :func:`write_networks`."""
     try:
         doc = json.loads(Path(path).read_text())
-        return {k: RBFNetwork(**{f: (np.asarray(v, float) if f in _ARRAYS else v) for f, v in n.items()})
-                for k, n in doc["networks"].items()}
+        return {
+            k: RBFNetwork(**{f: (np.asarray(v, float) if f in _ARRAYS else v) for f, v in n.items()})
+            for k, n in doc["networks"].items()
+        }
     except (OSError, ValueError, KeyError, TypeError) as e:
         raise InputError(f"surrogates file '{path}': cannot be read ({e})") from e

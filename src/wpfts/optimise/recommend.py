@@ -48,8 +48,7 @@ def _surrogate(t: pd.DataFrame, c: str, bounds: dict, surrogates: dict | None) -
         raise InputError(f"surrogates: no network for '{c}' (fitted on another objective table?)")
     net = surrogates[c]
     if net.centres.shape != A.shape or not np.allclose(net.scale(A), net.centres, rtol=0, atol=1e-12):
-        raise InputError(f"surrogates: the network of '{c}' was fitted on other samples than this objective "
-                         "table's")
+        raise InputError(f"surrogates: the network of '{c}' was fitted on other samples than this objective table's")
     return net
 
 
@@ -84,9 +83,15 @@ def feasibility(table: pd.DataFrame, bounds: dict, en15313_limits: dict | None, 
     return ok, text
 
 
-def recommend_profiles(table: pd.DataFrame, case: dict, bounds: dict, seed: int,
-                       en15313_limits: dict | None = None, feasible_only: bool = True,
-                       surrogates: dict | None = None) -> dict:
+def recommend_profiles(
+    table: pd.DataFrame,
+    case: dict,
+    bounds: dict,
+    seed: int,
+    en15313_limits: dict | None = None,
+    feasible_only: bool = True,
+    surrogates: dict | None = None,
+) -> dict:
     """Recommendations for one weight case: surrogate LOO error, adaptive weights, (α1, α2) and predictions.
     With ``feasible_only`` the recommendations come from the region where the surrogates of the EN 15313
     dimensions and EN 14363 quantities meet their limits (those the table has). ``surrogates``: the
@@ -106,18 +111,39 @@ def recommend_profiles(table: pd.DataFrame, case: dict, bounds: dict, seed: int,
     out = []
     for r in recs:
         pt = np.array([[r.alpha1, r.alpha2]])
-        out.append({"alpha1": r.alpha1, "alpha2": r.alpha2, "predicted_o": r.predicted, "region": r.region,
-                    # every objective is >= 0 by definition: a surrogate that undershoots is clipped at 0
-                    "predicted": {c: max(0.0, float(net_c(pt)[0])) for c, net_c in per_obj.items()}})
-    return {"objectives": list(det["objectives"]), "w_adaptive": det["w_adaptive"],
-            "w_manual": det["w_manual"], "loo_rmse": net.loo_rmse, "samples": len(t),
-            "o_samples": o.tolist(), "constraints": constraints,
-            "loo_rmse_per_objective": {c: n.loo_rmse for c, n in per_obj.items()}, "recommendations": out,
-            "_surrogate": net, "_feasible": ok}
+        out.append(
+            {
+                "alpha1": r.alpha1,
+                "alpha2": r.alpha2,
+                "predicted_o": r.predicted,
+                "region": r.region,
+                # every objective is >= 0 by definition: a surrogate that undershoots is clipped at 0
+                "predicted": {c: max(0.0, float(net_c(pt)[0])) for c, net_c in per_obj.items()},
+            }
+        )
+    return {
+        "objectives": list(det["objectives"]),
+        "w_adaptive": det["w_adaptive"],
+        "w_manual": det["w_manual"],
+        "loo_rmse": net.loo_rmse,
+        "samples": len(t),
+        "o_samples": o.tolist(),
+        "constraints": constraints,
+        "loo_rmse_per_objective": {c: n.loo_rmse for c, n in per_obj.items()},
+        "recommendations": out,
+        "_surrogate": net,
+        "_feasible": ok,
+    }
 
 
-def pareto_front(table: pd.DataFrame, pair, bounds: dict, en15313_limits: dict | None = None, grid: int = 201,
-                 surrogates: dict | None = None):
+def pareto_front(
+    table: pd.DataFrame,
+    pair,
+    bounds: dict,
+    en15313_limits: dict | None = None,
+    grid: int = 201,
+    surrogates: dict | None = None,
+):
     """The Pareto front of two objectives over the design space from their RBF surrogates (dense grid,
     predicted-feasible points only; ``vcr`` maximised, the others minimised). Returns a DataFrame of the
     non-dominated grid points (alpha1, alpha2 and the two predicted objectives), sorted along the front."""

@@ -71,8 +71,7 @@ def parse_weight_list(text: str) -> dict:
     except ValueError as e:
         raise InputError(f"weights '{text}': not a comma-separated list of numbers (or name=number pairs)") from e
     if len(vals) != len(OBJECTIVES):
-        raise InputError(f"weights '{text}': {len(vals)} values, expected {len(OBJECTIVES)} "
-                         f"({', '.join(OBJECTIVES)})")
+        raise InputError(f"weights '{text}': {len(vals)} values, expected {len(OBJECTIVES)} ({', '.join(OBJECTIVES)})")
     case = dict(zip(OBJECTIVES, vals))
     weight_vector(case)
     return case
@@ -126,8 +125,7 @@ def weighted_objective(table: pd.DataFrame, case: dict) -> tuple[np.ndarray, dic
     have = [c in table.columns or (c == "w" and {"wt", "wf"} <= set(table.columns)) for c in cols_all]
     absent = [c for c, w, h in zip(cols_all, wm_all, have) if w > 0 and not h]
     if absent:
-        raise InputError(f"weight case {case}: weighs {', '.join(absent)}, not in the objective table "
-                         "(not computed)")
+        raise InputError(f"weight case {case}: weighs {', '.join(absent)}, not in the objective table (not computed)")
     cols = tuple(c for c, h in zip(cols_all, have) if h)
     wm = np.array([w for w, h in zip(wm_all, have) if h])
     M = objective_matrix(table, cols)

@@ -5,9 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 
 from wpfts.errors import InputError
+from wpfts.profiles.en13715 import parse_family_name, s1002, s1002_family
 from wpfts.profiles.formats import READERS, read_profile
 from wpfts.profiles.profile import Profile, check_extent
-from wpfts.profiles.en13715 import parse_family_name, s1002, s1002_family
 
 #: named wheel profiles: name -> function(step_m) -> Profile
 WHEEL_PROFILES = {"S1002": s1002}

@@ -66,7 +66,8 @@ def flange_dimensions(profile: Profile) -> FlangeDimensions:
 
 
 def check_limits(dims: FlangeDimensions, limits: dict) -> dict[str, bool]:
-    """Pass/fail of each dimension against limits in mm: ``{"Sh_mm": [min, max], "Sd_mm": [...], "qR_mm": [min, max|None]}``."""
+    """Pass/fail of each dimension against limits in mm:
+    ``{"Sh_mm": [min, max], "Sd_mm": [...], "qR_mm": [min, max|None]}``."""
     mm = dims.as_mm()
     out = {}
     for key in ("Sh_mm", "Sd_mm", "qR_mm"):

@@ -32,11 +32,28 @@ Y_B1 = 32.15796
 Y_END = 60.0
 
 # Section B (tread, −26 … +32.158): z = Σ c_k y^k (signed coefficients)
-_B = (0.0, -3.358537058e-2, 1.565681624e-3, -2.810427944e-5, 5.844240864e-8, -1.562379023e-8,
-      5.309217349e-15, -5.957839843e-12, 2.646656573e-13)
+_B = (
+    0.0,
+    -3.358537058e-2,
+    1.565681624e-3,
+    -2.810427944e-5,
+    5.844240864e-8,
+    -1.562379023e-8,
+    5.309217349e-15,
+    -5.957839843e-12,
+    2.646656573e-13,
+)
 # Section C (flange root polynomial, −35 … −26); large cancelling terms: Horner form in float64
-_C = (-4.320221063e3, -1.038384026e3, -1.065501873e2, -6.051367875, -2.054332446e-1, -4.169739389e-3,
-      -4.687195829e-5, -2.252755540e-7)
+_C = (
+    -4.320221063e3,
+    -1.038384026e3,
+    -1.065501873e2,
+    -6.051367875,
+    -2.054332446e-1,
+    -4.169739389e-3,
+    -4.687195829e-5,
+    -2.252755540e-7,
+)
 # Section A (outer 1:15 slope): z = AA - BA*y
 _AA, _BA = 1.364323640, 0.066666667
 # Section E (flange flank, tan 70°): z = -AE - BE*y
@@ -165,10 +182,18 @@ class S1002Points:
         e1, rem = np.array([-38.427 - de, 12.0]), np.array([-55.0 - de, 16.0 + dh])
         fm, g1, f1 = self._flank_arc(e1, rem)
         return {
-            "H2": (-70.0, 9.519 + dh), "Hm": (-49.5, 9.519 + dh), "H1": (-62.765, 25.149 + dh),
-            "RIm": (-55.0, 16.0 + dh), "REm": tuple(rem), "S": (-55.0 - de / 2, self.h - tip_reduction(self.e)),
-            "G1": tuple(g1), "Fm": tuple(fm), "F1": tuple(f1),
-            "E1": tuple(e1), "Dm": (-26.211 - de, 16.446), "D1": (-35.0 - de, 6.867),
+            "H2": (-70.0, 9.519 + dh),
+            "Hm": (-49.5, 9.519 + dh),
+            "H1": (-62.765, 25.149 + dh),
+            "RIm": (-55.0, 16.0 + dh),
+            "REm": tuple(rem),
+            "S": (-55.0 - de / 2, self.h - tip_reduction(self.e)),
+            "G1": tuple(g1),
+            "Fm": tuple(fm),
+            "F1": tuple(f1),
+            "E1": tuple(e1),
+            "Dm": (-26.211 - de, 16.446),
+            "D1": (-35.0 - de, 6.867),
         }
 
 
@@ -246,7 +271,9 @@ def s1002_family(h: float, e: float, slope: float, step: float = 1e-4) -> Profil
     base = s1002(step)
     name = f"S1002-h{h:g}-e{e:g}-{slope:g}"
     return Profile(
-        base.y, s1002_family_z_mm(base.y_mm, h, e, slope) * 1e-3, name=name,
+        base.y,
+        s1002_family_z_mm(base.y_mm, h, e, slope) * 1e-3,
+        name=name,
         source=f"S1002/h{h:g}/e{e:g}/{slope:g}% from the EN 13715:2020 Annex A characteristic points "
         "(profiles.md §1.4), wpfts.profiles.en13715",
     )

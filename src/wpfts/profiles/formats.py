@@ -36,7 +36,9 @@ from wpfts.files import atomic_path
 from wpfts.profiles.miniprof import read_ban, read_whl, write_ban
 from wpfts.profiles.profile import Profile
 
-WHEEL_CONVENTION = "y = 0 at the taping line (70 mm from the back face), y < 0 towards the flange, z > 0 = larger radius (EN 13715)"
+WHEEL_CONVENTION = (
+    "y = 0 at the taping line (70 mm from the back face), y < 0 towards the flange, z > 0 = larger radius (EN 13715)"
+)
 RAIL_CONVENTION = "frame of the rail file it came from; z positive down"
 
 
@@ -155,7 +157,9 @@ def read_simpack(path: str | os.PathLike) -> Profile:
     a = np.asarray(pts)
     y, z = a[:, 0] + num("shift.y", 0.0), a[:, 1] + num("shift.z", 0.0)
     if num("rotate", 0.0) != 0.0:
-        raise InputError(f"profile file '{path}': a non-zero 'rotate' setting is not supported (its sign is unverified)")
+        raise InputError(
+            f"profile file '{path}': a non-zero 'rotate' setting is not supported (its sign is unverified)"
+        )
     for ax, key in ((0, "y"), (1, "z")):
         lo, hi = num(f"bound.{key}.min", 1.0), num(f"bound.{key}.max", 0.0)
         if lo < hi:
@@ -198,11 +202,18 @@ def write_simpack(profile: Profile, path: str | os.PathLike) -> None:
     out.write("    approx.smooth  = +0.000000000000000e+00   ! Approximation smoothing value\n")
     out.write(f"    comment        = '{comment}'   ! Comment\n")
     for key, val in (
-        ("shift.y", "+0.000000000000000e+00"), ("shift.z", "+0.000000000000000e+00"),
-        ("rotate", "+0.000000000000000e+00"), ("bound.y.min", "+1.000000000000000e+00"),
-        ("bound.y.max", "+0.000000000000000e+00"), ("bound.z.min", "+1.000000000000000e+00"),
-        ("bound.z.max", "+0.000000000000000e+00"), ("mirror.y", " 0"), ("mirror.z", " 0"),
-        ("inversion", " 0"), ("units.len.f", "+1.000000000000000e+03"), ("units.ang.f", "+1.000000000000000e+00"),
+        ("shift.y", "+0.000000000000000e+00"),
+        ("shift.z", "+0.000000000000000e+00"),
+        ("rotate", "+0.000000000000000e+00"),
+        ("bound.y.min", "+1.000000000000000e+00"),
+        ("bound.y.max", "+0.000000000000000e+00"),
+        ("bound.z.min", "+1.000000000000000e+00"),
+        ("bound.z.max", "+0.000000000000000e+00"),
+        ("mirror.y", " 0"),
+        ("mirror.z", " 0"),
+        ("inversion", " 0"),
+        ("units.len.f", "+1.000000000000000e+03"),
+        ("units.ang.f", "+1.000000000000000e+00"),
     ):
         out.write(f"    {key:<14} = {val}\n")
     out.write("    point.begin\n")

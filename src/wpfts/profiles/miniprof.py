@@ -134,7 +134,9 @@ def parse_whl(path: str | os.PathLike) -> WheelFile:
         try:
             pts = [[r[ix], r[iy]] for r in rows]
         except IndexError as e:
-            raise InputError(f"wheel file '{path}': a data row has fewer columns than ColumnDef={header['ColumnDef']!r}") from e
+            raise InputError(
+                f"wheel file '{path}': a data row has fewer columns than ColumnDef={header['ColumnDef']!r}"
+            ) from e
         try:
             if all(k in header for k in ("Sd", "Sh", "qR")):
                 dims = {f"{k}_mm": float(header[k]) for k in ("Sd", "Sh", "qR")}
@@ -238,15 +240,17 @@ def single_valued(x, h, what: str, max_depth: float | None = None) -> tuple[np.n
     if i0 > 0:
         notes.append(f"back face cut: {i0} points at {_span(x[:i0])}")
     if i1 < x.size - 1:
-        notes.append(f"front face cut: {x.size - 1 - i1} points at {_span(x[i1 + 1:])}")
-    x, h = x[i0:i1 + 1], h[i0:i1 + 1]
+        notes.append(f"front face cut: {x.size - 1 - i1} points at {_span(x[i1 + 1 :])}")
+    x, h = x[i0 : i1 + 1], h[i0 : i1 + 1]
     keep = _visible(x, int(np.argmax(h)))
     kept = np.flatnonzero(keep)
     hidden = np.flatnonzero(~keep)
     outer = hidden[(hidden < kept[0]) | (hidden > kept[-1])]
     inner = hidden[(hidden > kept[0]) & (hidden < kept[-1])]
     if outer.size:
-        notes.append(f"hidden under the outline's widest point (undercut), dropped: {outer.size} points at {_span(x[outer])}")
+        notes.append(
+            f"hidden under the outline's widest point (undercut), dropped: {outer.size} points at {_span(x[outer])}"
+        )
     if inner.size:
         ranges = ", ".join(f"X = {x[a]:.3f} … {x[b]:.3f} mm ({b - a + 1} points)" for a, b in _runs(inner))
         span = float(np.ptp(x[inner]))
@@ -272,7 +276,9 @@ def read_whl(path: str | os.PathLike) -> Profile:
         try:
             x_tl = float(wf.header["WheelDiameterTaperline"])
         except ValueError as e:
-            raise InputError(f"{what}: WheelDiameterTaperline={wf.header['WheelDiameterTaperline']!r} is not a number") from e
+            raise InputError(
+                f"{what}: WheelDiameterTaperline={wf.header['WheelDiameterTaperline']!r} is not a number"
+            ) from e
         tl_source = "WheelDiameterTaperline of the file"
     if not (x[0] < x_tl < x[-1]):
         raise InputError(
@@ -289,8 +295,10 @@ def read_whl(path: str | os.PathLike) -> Profile:
         raise InputError(f"{what}: {e}") from e
     source = (
         f"MiniProf file {path.name} ({wf.layout} layout; taping line X = {x_tl:g} mm, {tl_source}; "
-        f"z shifted by {-z0 * 1e3:+.4f} mm to 0 there" + (f"; {offsets} not applied" if offsets else "")
-        + (f"; {'; '.join(notes)}" if notes else "") + ")"
+        f"z shifted by {-z0 * 1e3:+.4f} mm to 0 there"
+        + (f"; {offsets} not applied" if offsets else "")
+        + (f"; {'; '.join(notes)}" if notes else "")
+        + ")"
     )
     return Profile(raw.y, raw.z - z0, name=path.stem, source=source, kind="wheel")
 

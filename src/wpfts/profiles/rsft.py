@@ -109,7 +109,9 @@ def rsft_points(baseline: Profile, alpha1: float, alpha2: float) -> tuple[np.nda
     return alpha2 * y4, z4  # Eq. (6)
 
 
-def rsft(baseline: Profile, alpha1: float, alpha2: float, step: float | None = None, name: str | None = None) -> Profile:
+def rsft(
+    baseline: Profile, alpha1: float, alpha2: float, step: float | None = None, name: str | None = None
+) -> Profile:
     """The RSFT profile of ``baseline`` for design variables (α1, α2), resampled on a uniform grid.
 
     Parameters

@@ -9,8 +9,16 @@ from wpfts.assess.cci import TREAD_BOUNDARY_MM, contact_movement, tread_boundary
 from wpfts.report.figures import new_figure, save
 
 
-def plot_cci(y_mm, yc_mm, path, sigma_mm: float = 2.5, title: str = "", cci: float | None = None,
-             distribution=None, mbs: dict | None = None) -> None:
+def plot_cci(
+    y_mm,
+    yc_mm,
+    path,
+    sigma_mm: float = 2.5,
+    title: str = "",
+    cci: float | None = None,
+    distribution=None,
+    mbs: dict | None = None,
+) -> None:
     """Fig. 6: y_C, dy_C, the displacement distributions and CC. ``distribution`` (bin centres mm, density
     1/mm) and ``mbs`` (the result of :func:`wpfts.assess.cci.mbs_cci`) add the MBS-based variant."""
     y_mm, yc_mm = np.asarray(y_mm), np.asarray(yc_mm)
@@ -51,8 +59,10 @@ def plot_cci(y_mm, yc_mm, path, sigma_mm: float = 2.5, title: str = "", cci: flo
     if cci is not None:
         text = f"Gaussian CCI = {cci:.4f} 1/mm (mean of CC over ±3σ)"
         if mbs is not None:
-            text += (f"\nMBS-based CCI = {mbs['CCI']:.4f} 1/mm (mean of CC over ±y_b, right {mbs['CCI_right']:.4f}, "
-                     f"left {mbs['CCI_left']:.4f})")
+            text += (
+                f"\nMBS-based CCI = {mbs['CCI']:.4f} 1/mm (mean of CC over ±y_b, right {mbs['CCI_right']:.4f}, "
+                f"left {mbs['CCI_left']:.4f})"
+            )
         axes[3].set_title(text, fontsize=8, loc="left")
     for ax in axes:
         ax.grid(True, lw=0.3)

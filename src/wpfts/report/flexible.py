@@ -23,27 +23,42 @@ def plot_rd(res, out: dict | None, path, title: str = "", reason: str = "") -> N
     th = np.degrees(out["wear"]["theta"])
     k, side = out["worst"]
     dev = out["deviation"] * 1e9
-    fig, axd = plt.subplot_mosaic([["a", "a"], ["b", "b"], ["c", "d"]], figsize=(8.5, 8.0), layout="constrained",
-                                  per_subplot_kw={"c": {"projection": "polar"}})
+    fig, axd = plt.subplot_mosaic(
+        [["a", "a"], ["b", "b"], ["c", "d"]],
+        figsize=(8.5, 8.0),
+        layout="constrained",
+        per_subplot_kw={"c": {"projection": "polar"}},
+    )
     ax1 = axd["a"]
     ax1.plot(th, res.oor[k, side] * 1e6, lw=0.9, color="C0")
     ax1.set_ylabel("initial Δr (µm)")
     ax1.set_xlim(0, 360)
     ax1.grid(True, lw=0.3)
-    ax1.set_title(f"a  {title}: initial radial deviation of the worst wheel (wheelset {k + 1}, {SIDES[side]}), "
-                  f"from {Path(res.meta.get('oor_file', '')).name}", fontsize=8, loc="left")
+    ax1.set_title(
+        f"a  {title}: initial radial deviation of the worst wheel (wheelset {k + 1}, {SIDES[side]}), "
+        f"from {Path(res.meta.get('oor_file', '')).name}",
+        fontsize=8,
+        loc="left",
+    )
     ax2 = axd["b"]
     for kk in range(res.nw):
         for ss in range(2):
-            ax2.plot(th, dev[kk, ss], lw=1.2 if (kk, ss) == (k, side) else 0.5,
-                     color="C3" if (kk, ss) == (k, side) else "0.6")
+            ax2.plot(
+                th,
+                dev[kk, ss],
+                lw=1.2 if (kk, ss) == (k, side) else 0.5,
+                color="C3" if (kk, ss) == (k, side) else "0.6",
+            )
     ax2.set_xlim(0, 360)
     ax2.set_xlabel("angle around the wheel (°)")
     ax2.set_ylabel("wear − mean (nm)")
     ax2.grid(True, lw=0.3)
-    ax2.set_title(f"b  circumferential wear after {res.settings.revolutions:g} revolutions, every wheel "
-                  f"(worst in red): RD = {out['row']['RD']:.4g} nm, mean depth {out['row']['wear_mean_nm']:.4g} nm",
-                  fontsize=8, loc="left")
+    ax2.set_title(
+        f"b  circumferential wear after {res.settings.revolutions:g} revolutions, every wheel "
+        f"(worst in red): RD = {out['row']['RD']:.4g} nm, mean depth {out['row']['wear_mean_nm']:.4g} nm",
+        fontsize=8,
+        loc="left",
+    )
     ax3 = axd["c"]
     r = dev[k, side]
     base = 1.2 * np.abs(r).max() if np.abs(r).max() > 0 else 1.0

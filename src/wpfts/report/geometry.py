@@ -17,8 +17,17 @@ from wpfts.report.figures import new_figure, save
 WHEEL_LIFT = 6.0  # mm, the wheel is drawn this far above the rail so that the lines are visible
 
 
-def draw_contact_lines(ax, table: ContactTable, wheel: Profile, rail: PlacedRail, b: float, r0: float,
-                       y_max: float = 0.010, step: float = 0.0005, title: str = ""):
+def draw_contact_lines(
+    ax,
+    table: ContactTable,
+    wheel: Profile,
+    rail: PlacedRail,
+    b: float,
+    r0: float,
+    y_max: float = 0.010,
+    step: float = 0.0005,
+    title: str = "",
+):
     """Right wheel (centred, lifted by WHEEL_LIFT) over the right rail, with a line from the contact point on
     the wheel to the contact point on the rail for each lateral displacement |y| <= y_max (m)."""
     mm = 1e3
@@ -30,7 +39,9 @@ def draw_contact_lines(ax, table: ContactTable, wheel: Profile, rail: PlacedRail
     wz = -(z_c + r0 + wheel.z) * mm + WHEEL_LIFT
     keep = (wy > Y[m].min() * mm - 10) & (wy < Y[m].max() * mm + 10)
     ax.plot(wy[keep], wz[keep], color="0.3", lw=1.2)
-    sel = np.flatnonzero((np.abs(table.y) <= y_max + 1e-12) & (np.abs(np.round(table.y / step) * step - table.y) < 1e-9))
+    sel = np.flatnonzero(
+        (np.abs(table.y) <= y_max + 1e-12) & (np.abs(np.round(table.y / step) * step - table.y) < 1e-9)
+    )
     cmap = plt.get_cmap("coolwarm")
     for j in sel:
         s = table["s_right"][j]
@@ -55,9 +66,15 @@ def plot_contact_lines(table, wheel, rail, b, r0, path, title="", y_max=0.010, s
 def draw_conicity(ax, curves: Mapping[str, tuple[np.ndarray, np.ndarray]], highlight: Sequence[str] = ()):
     for label, (amp, c) in curves.items():
         strong = label in highlight
-        ax.plot(np.asarray(amp) * 1e3, c, lw=1.6 if strong else 0.5, alpha=1.0 if strong else 0.5,
-                color=None if strong or len(curves) <= 10 else "0.6", label=label if strong or len(curves) <= 10 else None,
-                zorder=3 if strong else 1)
+        ax.plot(
+            np.asarray(amp) * 1e3,
+            c,
+            lw=1.6 if strong else 0.5,
+            alpha=1.0 if strong else 0.5,
+            color=None if strong or len(curves) <= 10 else "0.6",
+            label=label if strong or len(curves) <= 10 else None,
+            zorder=3 if strong else 1,
+        )
     ax.set_xlabel("amplitude ŷ (mm)")
     ax.set_ylabel("equivalent conicity tanγe (EN 15302 Annex B)")
     ax.grid(True, lw=0.3)
@@ -71,9 +88,16 @@ def plot_conicity(curves, path, title="", highlight=()) -> None:
     save(fig, path)
 
 
-def plot_rail_comparison(rails: Mapping[str, PlacedRail], tables: Mapping[str, ContactTable],
-                         curves: Mapping[str, tuple[np.ndarray, np.ndarray]], wheel: Profile, b: float, r0: float,
-                         path: str | os.PathLike, title: str = "") -> None:
+def plot_rail_comparison(
+    rails: Mapping[str, PlacedRail],
+    tables: Mapping[str, ContactTable],
+    curves: Mapping[str, tuple[np.ndarray, np.ndarray]],
+    wheel: Profile,
+    b: float,
+    r0: float,
+    path: str | os.PathLike,
+    title: str = "",
+) -> None:
     """The paper's Fig. 11: the rails, the conicity of the wheel on each, and the contact lines on each."""
     n = len(rails)
     fig, axes = new_figure(2, max(n, 2), height=7.5, width=10.0)
@@ -91,8 +115,17 @@ def plot_rail_comparison(rails: Mapping[str, PlacedRail], tables: Mapping[str, C
     draw_conicity(axes[0, 1], curves, highlight=list(curves))
     axes[0, 1].set_title(title, fontsize=9)
     for k, (name, r) in enumerate(rails.items()):
-        draw_contact_lines(axes[1, k], tables[name], wheel, r, b, r0, y_max=0.005, step=0.0005,
-                           title=f"{wheel.name} on {name}: |y| ≤ 5 mm")
+        draw_contact_lines(
+            axes[1, k],
+            tables[name],
+            wheel,
+            r,
+            b,
+            r0,
+            y_max=0.005,
+            step=0.0005,
+            title=f"{wheel.name} on {name}: |y| ≤ 5 mm",
+        )
     for k in range(n, axes.shape[1]):
         axes[1, k].set_visible(False)
     save(fig, path)

@@ -28,8 +28,14 @@ def plot_response(net, feasible, samples, recs, bounds, path, title: str = "", g
     ax.plot(samples[:, 0], samples[:, 1], "k.", ms=3, label="samples")
     for r in recs:
         ax.plot(r["alpha1"], r["alpha2"], "r*", ms=12, mec="w")
-        ax.annotate(f"R{r['region']}", (r["alpha1"], r["alpha2"]), xytext=(5, 5), textcoords="offset points",
-                    color="w", fontsize=8)
+        ax.annotate(
+            f"R{r['region']}",
+            (r["alpha1"], r["alpha2"]),
+            xytext=(5, 5),
+            textcoords="offset points",
+            color="w",
+            fontsize=8,
+        )
     ax.set_xlabel("α1")
     ax.set_ylabel("α2")
     full = title + ("  (hatched: predicted infeasible)" if feasible is not None else "")
@@ -58,8 +64,13 @@ def plot_recommended(baseline, profiles: dict, curves: dict, path) -> None:
     ax.set_title("a  recommended profiles against the baseline", fontsize=8, loc="left")
     ax.legend(fontsize=6, ncol=2)
     for k, (name, (amp, lam)) in enumerate(curves.items()):
-        bx.plot(np.asarray(amp) * 1e3, lam, lw=1.4 if name == "baseline" else 0.9,
-                color="k" if name == "baseline" else f"C{k - 1}", label=name)
+        bx.plot(
+            np.asarray(amp) * 1e3,
+            lam,
+            lw=1.4 if name == "baseline" else 0.9,
+            color="k" if name == "baseline" else f"C{k - 1}",
+            label=name,
+        )
     bx.set_xlabel("wheelset lateral amplitude (mm)")
     bx.set_ylabel("equivalent conicity (EN 15302 Annex B)")
     bx.set_title("b  equivalent conicity", fontsize=8, loc="left")
@@ -86,6 +97,8 @@ def plot_pareto(front, samples, recs, pair, path) -> None:
     ax.set_ylabel(b)
     ax.grid(True, lw=0.3)
     ax.legend(fontsize=6, loc="best")
-    ax.set_title(f"Pareto front {a} – {b} ({'max' if a == 'vcr' else 'min'} {a}, min {b}) and the weighted-sum "
-                 "recommendations", fontsize=8)
+    ax.set_title(
+        f"Pareto front {a} – {b} ({'max' if a == 'vcr' else 'min'} {a}, min {b}) and the weighted-sum recommendations",
+        fontsize=8,
+    )
     save(fig, path)

@@ -35,7 +35,9 @@ def plot_rsft_steps(baseline: Profile, alpha1: float, path: str | os.PathLike, a
     ax.plot(st.y4 * mm, st.z4 * mm, "C3-", lw=1.0, label="corrected z4 (Eq. 4)")
     ax.plot([0, st.y_theta * mm], [0, st.z_max * mm], "k:", lw=0.8)
     ax.plot([st.y_theta * mm], [st.z_max * mm], "ko", ms=4)
-    ax.annotate("A (flange tip)", (st.y_theta * mm, st.z_max * mm), xytext=(8, -2), textcoords="offset points", fontsize=8)
+    ax.annotate(
+        "A (flange tip)", (st.y_theta * mm, st.z_max * mm), xytext=(8, -2), textcoords="offset points", fontsize=8
+    )
     ax.annotate("O", (0, 0), xytext=(4, -10), textcoords="offset points")
     _profile_axes(ax)
     ax.set_title(f"RSFT of {baseline.name}: α1 = {alpha1:g}, θ = {np.degrees(st.theta):.2f}°", fontsize=10)
@@ -51,8 +53,9 @@ def plot_rsft_steps(baseline: Profile, alpha1: float, path: str | os.PathLike, a
     save(fig, path)
 
 
-def plot_profile_overlay(baseline: Profile, candidates: Sequence[Profile], path: str | os.PathLike,
-                         labels: Sequence[str] | None = None) -> None:
+def plot_profile_overlay(
+    baseline: Profile, candidates: Sequence[Profile], path: str | os.PathLike, labels: Sequence[str] | None = None
+) -> None:
     """All candidate profiles on the baseline, and their height difference from it."""
     fig, (ax, bx) = new_figure(2, 1, height=7.0, sharex=True)
     mm = 1e3

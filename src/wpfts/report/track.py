@@ -14,9 +14,15 @@ from wpfts.track.layout import TrackLayout
 def plot_irregularities(irr: Irregularities, path, spectrum_name: str | None = None, wavelengths=(2.0, 200.0)) -> None:
     fig, axes = new_figure(5, 1, height=10.0, width=8.0)
     km = irr.s / 1e3
-    for ax, (label, v) in zip(axes[:4], (("a  left rail, lateral", irr.y_left), ("b  right rail, lateral", irr.y_right),
-                                         ("c  left rail, vertical (+ down)", irr.z_left),
-                                         ("d  right rail, vertical (+ down)", irr.z_right))):
+    for ax, (label, v) in zip(
+        axes[:4],
+        (
+            ("a  left rail, lateral", irr.y_left),
+            ("b  right rail, lateral", irr.y_right),
+            ("c  left rail, vertical (+ down)", irr.z_left),
+            ("d  right rail, vertical (+ down)", irr.z_right),
+        ),
+    ):
         ax.plot(km, v * 1e3, lw=0.3)
         ax.set_ylabel("mm")
         ax.set_title(f"{label}: RMS {np.std(v) * 1e3:.2f} mm", fontsize=8, loc="left")

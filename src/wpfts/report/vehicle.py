@@ -16,16 +16,20 @@ def plot_track_run(res, path, title: str = "") -> None:
     ax = axes[0]
     ax.plot(km, res.y_rel[:, 0] * 1e3, lw=0.3)
     ax.set_ylabel("y (mm)")
-    ax.set_title(f"a  wheelset 1, lateral displacement relative to the rails (+ right){' — ' + title if title else ''}",
-                 fontsize=8, loc="left")
+    ax.set_title(
+        f"a  wheelset 1, lateral displacement relative to the rails (+ right){' — ' + title if title else ''}",
+        fontsize=8,
+        loc="left",
+    )
     for ax, v, lab in ((axes[1], Q, "Q (kN)"), (axes[2], Y, "Y (kN, + right)")):
         ax.plot(km, v[:, 0], lw=0.3, label="right wheel")
         ax.plot(km, v[:, 1], lw=0.3, label="left wheel", alpha=0.8)
         ax.set_ylabel(lab)
         ax.legend(fontsize=7, loc="upper right")
     axes[1].set_title(f"b  vertical wheel forces: {np.min(Q):.1f} … {np.max(Q):.1f} kN", fontsize=8, loc="left")
-    axes[2].set_title(f"c  lateral wheel forces on the rails: {np.min(Y):.1f} … {np.max(Y):.1f} kN", fontsize=8,
-                      loc="left")
+    axes[2].set_title(
+        f"c  lateral wheel forces on the rails: {np.min(Y):.1f} … {np.max(Y):.1f} kN", fontsize=8, loc="left"
+    )
     axes[2].set_xlabel("position of wheelset 1 along the track (km)")
     for ax in axes:
         ax.grid(True, lw=0.3)
@@ -50,8 +54,12 @@ def plot_track_objectives(series: dict, obj: dict, dist, path, title: str = "") 
     ax.set_ylabel("Tγ (N)")
     ax.set_xlabel("position of wheelset 1 (km)")
     ax.legend(fontsize=7, loc="upper right")
-    ax.set_title(f"a  wear number of wheelset 1{' — ' + title if title else ''}: wt = {obj['wt'] / 1e3:.1f} kJ, "
-                 f"wf = {obj['wf'] / 1e3:.2f} kJ, fsu = {obj['fsu']:.1f} m", fontsize=8, loc="left")
+    ax.set_title(
+        f"a  wear number of wheelset 1{' — ' + title if title else ''}: wt = {obj['wt'] / 1e3:.1f} kJ, "
+        f"wf = {obj['wf'] / 1e3:.2f} kJ, fsu = {obj['fsu']:.1f} m",
+        fontsize=8,
+        loc="left",
+    )
     ax = axes[1]
     k2 = series["s2m"] / 1e3
     ax.plot(k2, series["yq_right"], lw=0.4, label="Y/Q right wheel")
@@ -64,22 +72,36 @@ def plot_track_objectives(series: dict, obj: dict, dist, path, title: str = "") 
     ax.set_ylabel("Y/Q (–)")
     ax.legend(fontsize=7, loc="upper left")
     ax2.legend(fontsize=7, loc="upper right")
-    ax.set_title(f"b  2 m sliding means, EN 14363 (dashed: Y/Q limit {obj['fde_limit']}); fde = {obj['fde']:.3f}, "
-                 f"H = {obj['H'] / 1e3:.1f} kN (limit {obj['H_limit'] / 1e3:.1f}), Q = {obj['Q'] / 1e3:.1f} kN "
-                 f"(limit {obj['Q_limit'] / 1e3:.1f}), η = {obj['eta']:.3f}", fontsize=8, loc="left")
+    ax.set_title(
+        f"b  2 m sliding means, EN 14363 (dashed: Y/Q limit {obj['fde_limit']}); fde = {obj['fde']:.3f}, "
+        f"H = {obj['H'] / 1e3:.1f} kN (limit {obj['H_limit'] / 1e3:.1f}), Q = {obj['Q'] / 1e3:.1f} kN "
+        f"(limit {obj['Q_limit'] / 1e3:.1f}), η = {obj['eta']:.3f}",
+        fontsize=8,
+        loc="left",
+    )
     ax = axes[2]
     rms = series["rms"]
     for i, (p, lab) in enumerate((("bogie1", "above bogie 1"), ("centre", "car centre"), ("bogie2", "above bogie 2"))):
         for k, ls in (("ay", "-"), ("az", "--")):
             v = rms[(p, k)]
-            ax.plot((np.arange(v.size) + 0.5) * 5.0, v, ls, color=f"C{i}", lw=0.8, drawstyle="steps-mid",
-                    label=f"{lab}, {k}")
+            ax.plot(
+                (np.arange(v.size) + 0.5) * 5.0,
+                v,
+                ls,
+                color=f"C{i}",
+                lw=0.8,
+                drawstyle="steps-mid",
+                label=f"{lab}, {k}",
+            )
     ax.set_xlabel("time (s)")
     ax.set_ylabel("5 s RMS (m/s²)")
     ax.legend(fontsize=6, ncol=3, loc="upper right")
-    ax.set_title(f"c  weighted floor accelerations (ay Wd, az Wb), EN 12299: N_MV = {obj['Nmv_bogie1']:.2f} / "
-                 f"{obj['Nmv_centre']:.2f} / {obj['Nmv_bogie2']:.2f} (bogie 1 / centre / bogie 2)",
-                 fontsize=8, loc="left")
+    ax.set_title(
+        f"c  weighted floor accelerations (ay Wd, az Wb), EN 12299: N_MV = {obj['Nmv_bogie1']:.2f} / "
+        f"{obj['Nmv_centre']:.2f} / {obj['Nmv_bogie2']:.2f} (bogie 1 / centre / bogie 2)",
+        fontsize=8,
+        loc="left",
+    )
     ax = axes[3]
     centres, dens = dist
     ax.bar(centres, dens, width=centres[1] - centres[0], color="C0")
@@ -88,8 +110,12 @@ def plot_track_objectives(series: dict, obj: dict, dist, path, title: str = "") 
         ax.set_xlim(centres[nz[0]] - 1, centres[nz[-1]] + 1)
     ax.set_xlabel("lateral displacement of wheelset 1 relative to the rails (mm, + right)")
     ax.set_ylabel("density (1/mm)")
-    ax.set_title(f"d  displacement distribution over the run (for the MBS-based CCI): RMS "
-                 f"{obj['y1_rms'] * 1e3:.2f} mm, max |y| {obj['y1_max'] * 1e3:.2f} mm", fontsize=8, loc="left")
+    ax.set_title(
+        f"d  displacement distribution over the run (for the MBS-based CCI): RMS "
+        f"{obj['y1_rms'] * 1e3:.2f} mm, max |y| {obj['y1_max'] * 1e3:.2f} mm",
+        fontsize=8,
+        loc="left",
+    )
     for ax in axes:
         ax.grid(True, lw=0.3)
     save(fig, path)

@@ -38,8 +38,12 @@ def plot_wear(new, worn, depth_csv, evo: pd.DataFrame, summary: dict, path, titl
     ax.legend(fontsize=7)
     ax.grid(True, lw=0.3)
     ax.set_title("b  profiles", fontsize=8, loc="left")
-    panels = (("max_depth_mm", "largest depth (mm)"), ("Sh_mm", "Sh (mm)"), ("Sd_mm", "Sd (mm)"),
-              ("conicity_3mm", "equivalent conicity at 3 mm"))
+    panels = (
+        ("max_depth_mm", "largest depth (mm)"),
+        ("Sh_mm", "Sh (mm)"),
+        ("Sd_mm", "Sd (mm)"),
+        ("conicity_3mm", "equivalent conicity at 3 mm"),
+    )
     for k, ((col, label), ax) in enumerate(zip(panels, axs[1:].ravel())):
         ax.plot(km, evo[col], marker=".", ms=3, lw=0.9, color="C0")
         if col == "conicity_3mm" and evo.CCI.notna().any():
@@ -53,8 +57,9 @@ def plot_wear(new, worn, depth_csv, evo: pd.DataFrame, summary: dict, path, titl
         ax.grid(True, lw=0.3)
         ax.set_title(f"{'cdef'[k]}  {label} against mileage", fontsize=8, loc="left")
     rk = summary.get("reprofiling_km")
-    fig.suptitle(f"reprofiling: {'%.0f km, ' % rk if rk is not None else ''}{summary.get('reprofiling_reason', '')}",
-                 fontsize=8)
+    fig.suptitle(
+        f"reprofiling: {'%.0f km, ' % rk if rk is not None else ''}{summary.get('reprofiling_reason', '')}", fontsize=8
+    )
     save(fig, path)
 
 
@@ -62,7 +67,9 @@ def plot_wear_comparison(curves: dict, table: pd.DataFrame, path) -> None:
     """Fig. 14: the wear depth across the profile at the end for every profile worn; the reprofiling mileage."""
     fig, (ax, bx) = new_figure(2, 1, height=7.0, width=8.5)
     for k, (pid, (depth, _)) in enumerate(curves.items()):
-        _depth_panel(ax, depth, pid, lw=1.4 if pid == "baseline" else 0.8, color="k" if pid == "baseline" else f"C{k % 10}")
+        _depth_panel(
+            ax, depth, pid, lw=1.4 if pid == "baseline" else 0.8, color="k" if pid == "baseline" else f"C{k % 10}"
+        )
     ax.set_xlim(-45, 45)
     ax.legend(fontsize=6, ncol=2)
     ax.set_title(f"a  wear depth after {table.km.max():.0f} km", fontsize=8, loc="left")
@@ -71,7 +78,8 @@ def plot_wear_comparison(curves: dict, table: pd.DataFrame, path) -> None:
     bx.bar(x, np.where(np.isfinite(rk), rk, table.km) * 1e-3, color=["C3" if np.isfinite(v) else "0.7" for v in rk])
     bx.set_xticks(x, table.pid, rotation=60, ha="right", fontsize=6)
     bx.set_ylabel("reprofiling mileage (1000 km)")
-    bx.set_title("b  mileage to the first EN 15313 limit (grey: none crossed, bar = mileage simulated)", fontsize=8,
-                 loc="left")
+    bx.set_title(
+        "b  mileage to the first EN 15313 limit (grey: none crossed, bar = mileage simulated)", fontsize=8, loc="left"
+    )
     bx.grid(True, axis="y", lw=0.3)
     save(fig, path)

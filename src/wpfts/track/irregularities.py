@@ -36,8 +36,11 @@ B_HALF = 0.75  # m, half the rail-centre distance, for the German cross-level an
 
 # TB/T 3352-2014: segment boundaries f (1/m), A (mm²/(1/m)·(1/m)^n), n
 _TBT = {
-    "vertical": ((0.005, 0.0187, 0.0474, 0.1533, 0.5), (1.0544e-5, 3.5588e-3, 1.9784e-2, 3.9488e-4),
-                 (3.3891, 1.9271, 1.3643, 3.4516)),
+    "vertical": (
+        (0.005, 0.0187, 0.0474, 0.1533, 0.5),
+        (1.0544e-5, 3.5588e-3, 1.9784e-2, 3.9488e-4),
+        (3.3891, 1.9271, 1.3643, 3.4516),
+    ),
     "alignment": ((0.005, 0.0450, 0.1234, 0.5), (3.9513e-3, 1.1047e-2, 7.5633e-4), (1.8670, 1.5354, 2.8171)),
     "cross_level": ((0.005, 0.0258, 0.1163, 0.5), (3.6148e-3, 4.3685e-2, 4.5867e-3), (1.7278, 1.0461, 2.0939)),
     "gauge": ((0.005, 0.1090, 0.2938, 0.5), (5.4978e-2, 5.0701e-3, 1.8778e-4), (0.8282, 1.9037, 4.5948)),
@@ -105,15 +108,21 @@ class Irregularities:
 
     def components(self) -> dict[str, np.ndarray]:
         """Alignment, gauge, vertical profile and cross-level from the two rails."""
-        return {"alignment": 0.5 * (self.y_left + self.y_right), "gauge": self.y_right - self.y_left,
-                "vertical": 0.5 * (self.z_left + self.z_right), "cross_level": self.z_right - self.z_left}
+        return {
+            "alignment": 0.5 * (self.y_left + self.y_right),
+            "gauge": self.y_right - self.y_left,
+            "vertical": 0.5 * (self.z_left + self.z_right),
+            "cross_level": self.z_right - self.z_left,
+        }
 
 
 def synthesise(name: str, length: float, step: float = 0.25, wavelengths=(2.0, 200.0), seed: int = 0) -> Irregularities:
     """Seeded irregularities of spectrum ``name`` over ``length`` m sampled every ``step`` m."""
     if not (length > 0 and 0 < step <= 0.5 and 0 < wavelengths[0] < wavelengths[1] and step <= wavelengths[0] / 4):
-        raise InputError(f"irregularities: length {length} m, step {step} m, wavelengths {wavelengths} m: need "
-                         "length > 0, 0 < step <= 0.5 m and step <= shortest wavelength / 4")
+        raise InputError(
+            f"irregularities: length {length} m, step {step} m, wavelengths {wavelengths} m: need "
+            "length > 0, 0 < step <= 0.5 m and step <= shortest wavelength / 4"
+        )
     N = int(np.ceil(length / step)) + 1
     L = N * step
     k = np.arange(N // 2)
@@ -129,9 +138,14 @@ def synthesise(name: str, length: float, step: float = 0.25, wavelengths=(2.0, 2
         C[: k.size] = amp * np.exp(1j * phase)
         comp[c] = (N * np.fft.ifft(C)).real
     s = np.arange(N) * step
-    return Irregularities(s, comp["alignment"] - 0.5 * comp["gauge"], comp["alignment"] + 0.5 * comp["gauge"],
-                          comp["vertical"] - 0.5 * comp["cross_level"], comp["vertical"] + 0.5 * comp["cross_level"],
-                          f"{name} spectrum, {wavelengths[0]:g}-{wavelengths[1]:g} m, seed {seed}")
+    return Irregularities(
+        s,
+        comp["alignment"] - 0.5 * comp["gauge"],
+        comp["alignment"] + 0.5 * comp["gauge"],
+        comp["vertical"] - 0.5 * comp["cross_level"],
+        comp["vertical"] + 0.5 * comp["cross_level"],
+        f"{name} spectrum, {wavelengths[0]:g}-{wavelengths[1]:g} m, seed {seed}",
+    )
 
 
 FILE_COLUMNS = ("s_m", "y_left_mm", "y_right_mm", "z_left_mm", "z_right_mm")
@@ -149,8 +163,10 @@ def read_irregularities(path: str | os.PathLike) -> Irregularities:
         raise InputError(f"irregularity file '{path}': cannot be read ({e})") from e
     missing = [c for c in FILE_COLUMNS if c not in df.columns]
     if missing:
-        raise InputError(f"irregularity file '{path}': missing column(s) {', '.join(missing)}; expected "
-                         f"{', '.join(FILE_COLUMNS)} (distance in m, irregularities in mm)")
+        raise InputError(
+            f"irregularity file '{path}': missing column(s) {', '.join(missing)}; expected "
+            f"{', '.join(FILE_COLUMNS)} (distance in m, irregularities in mm)"
+        )
     a = df[list(FILE_COLUMNS)].apply(pd.to_numeric, errors="coerce").to_numpy()
     if not np.all(np.isfinite(a)):
         row = int(np.flatnonzero(~np.isfinite(a).all(axis=1))[0])
@@ -161,16 +177,22 @@ def read_irregularities(path: str | os.PathLike) -> Irregularities:
         raise InputError(f"irregularity file '{path}': distances must increase (at least 16 rows)")
     if np.max(np.abs(ds - ds[0])) > 1e-6 * max(ds[0], 1e-9) + 1e-9:
         i = int(np.argmax(np.abs(ds - ds[0])))
-        raise InputError(f"irregularity file '{path}': the distance step is not uniform (a gap between "
-                         f"s = {s[i]:.3f} and {s[i + 1]:.3f} m; step {ds[0]:.4g} m elsewhere)")
+        raise InputError(
+            f"irregularity file '{path}': the distance step is not uniform (a gap between "
+            f"s = {s[i]:.3f} and {s[i + 1]:.3f} m; step {ds[0]:.4g} m elsewhere)"
+        )
     vals = a[:, 1:]
     peak = float(np.max(np.abs(vals)))
     if peak > 100.0:
-        raise InputError(f"irregularity file '{path}': values up to {peak:.3g} mm are not track irregularities "
-                         "(wrong units? the columns are in mm)")
+        raise InputError(
+            f"irregularity file '{path}': values up to {peak:.3g} mm are not track irregularities "
+            "(wrong units? the columns are in mm)"
+        )
     if 0 < peak < 0.05:
-        raise InputError(f"irregularity file '{path}': the largest value is {peak:.3g} mm; the file looks like "
-                         "it holds metres in millimetre columns")
+        raise InputError(
+            f"irregularity file '{path}': the largest value is {peak:.3g} mm; the file looks like "
+            "it holds metres in millimetre columns"
+        )
     return Irregularities(s - s[0], *(vals[:, k] * 1e-3 for k in range(4)), f"file {path.name}")
 
 
@@ -180,10 +202,18 @@ def write_irregularities_csv(irr: Irregularities, path) -> None:
 
     from wpfts.tables import write_csv_table
 
-    df = pd.DataFrame({"s_m": irr.s, "y_left_mm": irr.y_left * 1e3, "y_right_mm": irr.y_right * 1e3,
-                       "z_left_mm": irr.z_left * 1e3, "z_right_mm": irr.z_right * 1e3})
-    write_csv_table(df, path, header=f"track irregularities: {irr.source}\nlateral + towards the right rail, "
-                                     "vertical + down; mm")
+    df = pd.DataFrame(
+        {
+            "s_m": irr.s,
+            "y_left_mm": irr.y_left * 1e3,
+            "y_right_mm": irr.y_right * 1e3,
+            "z_left_mm": irr.z_left * 1e3,
+            "z_right_mm": irr.z_right * 1e3,
+        }
+    )
+    write_csv_table(
+        df, path, header=f"track irregularities: {irr.source}\nlateral + towards the right rail, vertical + down; mm"
+    )
 
 
 def read_irregularities_h5(path: str | os.PathLike) -> Irregularities:
@@ -195,8 +225,10 @@ def read_irregularities_h5(path: str | os.PathLike) -> Irregularities:
     try:
         with h5py.File(path, "r", locking=H5_LOCKING) as f:
             g = f["irregularities"]
-            return Irregularities(*(g[k][()] for k in ("s", "y_left", "y_right", "z_left", "z_right")),
-                                  str(g.attrs.get("source", Path(path).name)))
+            return Irregularities(
+                *(g[k][()] for k in ("s", "y_left", "y_right", "z_left", "z_right")),
+                str(g.attrs.get("source", Path(path).name)),
+            )
     except (OSError, KeyError) as e:
         raise InputError(f"irregularity file '{path}': cannot be read as the track rule's HDF5 ({e})") from e
 
@@ -208,9 +240,11 @@ def configured_irregularities(irr_cfg: dict, length: float, seed: int) -> tuple[
     if irr_cfg.get("file"):
         irr = read_irregularities(irr_cfg["file"])
         if irr.s[-1] < length:
-            raise InputError(f"irregularity file '{irr_cfg['file']}' covers {irr.s[-1]:.0f} m, the track is "
-                             f"{length:.0f} m long")
+            raise InputError(
+                f"irregularity file '{irr_cfg['file']}' covers {irr.s[-1]:.0f} m, the track is {length:.0f} m long"
+            )
         return irr, None
     spec = irr_cfg.get("spectrum", "tbt3352")
-    return synthesise(spec, length, irr_cfg.get("step_m", 0.25), tuple(irr_cfg.get("wavelengths_m", (2.0, 200.0))),
-                      seed), spec
+    return synthesise(
+        spec, length, irr_cfg.get("step_m", 0.25), tuple(irr_cfg.get("wavelengths_m", (2.0, 200.0))), seed
+    ), spec

@@ -70,8 +70,9 @@ class TrackLayout:
         return float(np.sqrt(g * radius * cant / RAIL_CENTRE_DISTANCE))
 
 
-def design_layout(curves: list[dict], straight_m: float, transitions: str = "shared",
-                  directions: list[str] | None = None) -> TrackLayout:
+def design_layout(
+    curves: list[dict], straight_m: float, transitions: str = "shared", directions: list[str] | None = None
+) -> TrackLayout:
     """The layout of ``curves`` (dicts with radius_m, transition_m, circular_m, superelevation_mm) and a
     straight of ``straight_m`` divided into equal tangents before, between and after the curves."""
     if transitions not in ("shared", "each"):

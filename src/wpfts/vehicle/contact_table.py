@@ -1,5 +1,6 @@
 """The elastic-contact look-up table of a profile pair for the compiled vehicle models
-(:func:`wheel_rail_table`): for every lateral displacement the rigid contact (roll from the two-wheel condition) and its second gap minimum, each
+(:func:`wheel_rail_table`): for every lateral displacement the rigid contact (roll from the two-wheel
+condition) and its second gap minimum, each
 replaced by its *virtual interpenetration region* at the static approach (where the rigid gap is below
 it): the patch's position, contact angle and lateral arm are the interpenetration-weighted means over
 the region and its lateral relative curvature is the secant one, B = δ·cos³γ/w² (w the region's
@@ -46,8 +47,9 @@ class WheelRailTable:
         return float(self.y[1] - self.y[0])
 
 
-def wheel_rail_table(geometry: TrackGeometry, y=None, E: float = 2.1e11, nu: float = 0.28,
-                     wheel_load: float = 54.55e3) -> WheelRailTable:
+def wheel_rail_table(
+    geometry: TrackGeometry, y=None, E: float = 2.1e11, nu: float = 0.28, wheel_load: float = 54.55e3
+) -> WheelRailTable:
     """The elastic-contact table of a wheelset on its rails: each wheel's contact patches at zero roll
     relative to the rails (the penetration is linearised in the small elastic roll, not about a rigid
     roll that in flange contact would lift the wheelset by millimetres), see the module text."""
@@ -80,10 +82,24 @@ def wheel_rail_table(geometry: TrackGeometry, y=None, E: float = 2.1e11, nu: flo
                     continue
                 f = (s_i - st.s[0]) / STATION
                 sc, Yc, tg, w, lo, hi, height = interpenetration_region(
-                    st.s, st.z, st.dz, sgn, ws.b, r0, y[i], 0.0, 0.0, side == "left",
-                    rail.Y0, rail.dY, rail.Z, COARSE, f, depth)
-                if suf == "2" and regions and (regions[0][4] <= s_i <= regions[0][5]
-                                               or lo <= regions[0][0] <= hi):
+                    st.s,
+                    st.z,
+                    st.dz,
+                    sgn,
+                    ws.b,
+                    r0,
+                    y[i],
+                    0.0,
+                    0.0,
+                    side == "left",
+                    rail.Y0,
+                    rail.dY,
+                    rail.Z,
+                    COARSE,
+                    f,
+                    depth,
+                )
+                if suf == "2" and regions and (regions[0][4] <= s_i <= regions[0][5] or lo <= regions[0][0] <= hi):
                     continue  # the second minimum lies inside the first region (or overlaps it): one patch
                 regions.append((sc, Yc, tg, w, lo, hi, height))
             for k, (sc, Yc, tg, w, lo, hi, height) in enumerate(regions):
@@ -112,8 +128,9 @@ def wheel_rail_table(geometry: TrackGeometry, y=None, E: float = 2.1e11, nu: flo
                 elif c1[K.CT_PRESENT] < 0.5:  # one patch: it goes where it continues a patch best
                     keep = _slot_distance(c0, p0) <= _slot_distance(c0, p1)
                 else:
-                    keep = (_slot_distance(c0, p0) + _slot_distance(c1, p1)
-                            <= _slot_distance(c0, p1) + _slot_distance(c1, p0))
+                    keep = _slot_distance(c0, p0) + _slot_distance(c1, p1) <= _slot_distance(c0, p1) + _slot_distance(
+                        c1, p0
+                    )
                 ctab[i, side_i] = (c0, c1) if keep else (c1, c0)
     _extend_patches(ctab, i0)
     # patch heights relative to the centred wheelset's contact height (mean of both wheels)

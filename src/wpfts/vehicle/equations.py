@@ -14,13 +14,46 @@ from collections import namedtuple
 import numpy as np
 from numba import njit
 
+from wpfts.contact.creep import creep_kernel
 from wpfts.dynamics import rk4
 from wpfts.dynamics.bodies import accelerations, lookup, suspension_forces, track_frames
-from wpfts.dynamics.layout import (B_APPROACH, B_IY, B_PITCH, B_R0, B_X, CT_S, DERAILED, F_A, F_B, F_Q, F_S, F_TG,
-                                   F_Y, NF, NQ, OK, P_ACC, P_G, P_S0, P_V0, P_VMIN, P_YMAX, TOO_SLOW, rigid_record)
-from wpfts.contact.creep import creep_kernel
-from wpfts.dynamics.patch import (apply_to_wheelset, normal_force, patch_geometry, record_creep, semi_axes,
-                                  slot_present, table_row, table_value, track_frame_force)
+from wpfts.dynamics.layout import (
+    B_APPROACH,
+    B_IY,
+    B_PITCH,
+    B_R0,
+    B_X,
+    CT_S,
+    DERAILED,
+    F_A,
+    F_B,
+    F_Q,
+    F_S,
+    F_TG,
+    F_Y,
+    NF,
+    NQ,
+    OK,
+    P_ACC,
+    P_G,
+    P_S0,
+    P_V0,
+    P_VMIN,
+    P_YMAX,
+    TOO_SLOW,
+    rigid_record,
+)
+from wpfts.dynamics.patch import (
+    apply_to_wheelset,
+    normal_force,
+    patch_geometry,
+    record_creep,
+    semi_axes,
+    slot_present,
+    table_row,
+    table_value,
+    track_frame_force,
+)
 
 #: the rigid model: :class:`~wpfts.dynamics.arrays.VehicleArrays`, :class:`~wpfts.dynamics.arrays.TrackTable`,
 #: :class:`~wpfts.dynamics.arrays.ContactTable`, :class:`~wpfts.contact.creep.ContactLaw` and the run parameters

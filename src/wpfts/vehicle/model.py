@@ -71,14 +71,47 @@ def vehicle_model(params: VehicleParameters | None = None, floor_height: float |
         j = 1 + k // 2
         for sgn in (1.0, -1.0):
             eli.append([j, 3 + k, 0, 1])
-            elf.append([xw[k] - xb[k // 2], sgn * d1, hb - h1, 0.0, sgn * d1, hw - h1,
-                        pr["kx"], pr["ky"], pr["kz"], pr["cx"], pr["cy"], pr["cz"],
-                        0.0, 0.0, (mc + 2 * mb) * g / 8])
+            elf.append(
+                [
+                    xw[k] - xb[k // 2],
+                    sgn * d1,
+                    hb - h1,
+                    0.0,
+                    sgn * d1,
+                    hw - h1,
+                    pr["kx"],
+                    pr["ky"],
+                    pr["kz"],
+                    pr["cx"],
+                    pr["cy"],
+                    pr["cz"],
+                    0.0,
+                    0.0,
+                    (mc + 2 * mb) * g / 8,
+                ]
+            )
     for j in range(2):  # secondary: per bogie side, car body (parent) -> bogie (child)
         for sgn in (1.0, -1.0):
             eli.append([0, 1 + j, 0, 0])
-            elf.append([xb[j], sgn * d2, hc - h2, 0.0, sgn * d2, hb - h2,
-                        se["kx"], se["ky"], se["kz"], se["cx"], se["cy"], se["cz"], 0.0, 0.0, mc * g / 4])
+            elf.append(
+                [
+                    xb[j],
+                    sgn * d2,
+                    hc - h2,
+                    0.0,
+                    sgn * d2,
+                    hb - h2,
+                    se["kx"],
+                    se["ky"],
+                    se["kz"],
+                    se["cx"],
+                    se["cy"],
+                    se["cz"],
+                    0.0,
+                    0.0,
+                    mc * g / 4,
+                ]
+            )
         eli.append([0, 1 + j, 1, 0])  # lateral bump stop
         elf.append([xb[j], 0.0, hc - hbs, 0.0, 0.0, hb - hbs] + [0.0] * 9)
         rof.append([0, 1 + j, se["anti_roll"], se["yaw_stiffness"], 0.0, 0.0])
@@ -86,19 +119,39 @@ def vehicle_model(params: VehicleParameters | None = None, floor_height: float |
     bump = np.column_stack([bs["deflection"], bs["force"]])
     floor = np.array([[lb, 0.0, hc - hf], [0.0, 0.0, hc - hf], [-lb, 0.0, hc - hf]])
     M = mc + 2 * mb + 4 * mw
-    return VehicleModel(names, np.array(bodies, float), np.arange(3, 7), np.array(eli, np.int64),
-                        np.array(elf, float), np.array(rof, float).reshape(-1, 6), bump, floor,
-                        ["bogie1", "centre", "bogie2"], M * g / 8, p)
+    return VehicleModel(
+        names,
+        np.array(bodies, float),
+        np.arange(3, 7),
+        np.array(eli, np.int64),
+        np.array(elf, float),
+        np.array(rof, float).reshape(-1, 6),
+        bump,
+        floor,
+        ["bogie1", "centre", "bogie2"],
+        M * g / 8,
+        p,
+    )
 
 
-def single_wheelset(mass: float = 1813.0, inertia=(1120.0, 112.0, 1120.0), load_per_wheel: float = 54.55e3,
-                    r0: float = 0.46) -> VehicleModel:
+def single_wheelset(
+    mass: float = 1813.0, inertia=(1120.0, 112.0, 1120.0), load_per_wheel: float = 54.55e3, r0: float = 0.46
+) -> VehicleModel:
     """One free wheelset pressed on the rails by a constant load (no suspension, no car body)."""
     fz = 2 * load_per_wheel - mass * G_ACC
     bodies = np.array([_body(mass, inertia, 0.0, r0, fz=fz, pitch=K.PITCH_ROTOR, r0=r0)], float)
-    return VehicleModel(["wheelset1"], bodies, np.array([0]), np.zeros((0, 4), np.int64), np.zeros((0, 15)),
-                        np.zeros((0, 6)), np.array([[1.0, 0.0], [2.0, 0.0]]), np.zeros((0, 3)), [],
-                        load_per_wheel)
+    return VehicleModel(
+        ["wheelset1"],
+        bodies,
+        np.array([0]),
+        np.zeros((0, 4), np.int64),
+        np.zeros((0, 15)),
+        np.zeros((0, 6)),
+        np.array([[1.0, 0.0], [2.0, 0.0]]),
+        np.zeros((0, 3)),
+        [],
+        load_per_wheel,
+    )
 
 
 # ------------------------------------------------------------------------ wheel–rail look-up table

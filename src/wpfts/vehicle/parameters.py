@@ -15,8 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from wpfts.errors import InputError
-from wpfts.files import read_yaml
-from wpfts.files import RESOURCES
+from wpfts.files import RESOURCES, read_yaml
 
 G_ACC = 9.81
 DEFAULT_FILE = RESOURCES / "vehicle" / "manchester_vehicle1.yaml"
@@ -24,9 +23,21 @@ DEFAULT_FILE = RESOURCES / "vehicle" / "manchester_vehicle1.yaml"
 REQUIRED = {
     "masses": ("wheelset", "bogie", "carbody"),
     "inertias": ("wheelset", "bogie", "carbody"),
-    "geometry": ("wheel_radius", "flange_back", "primary_semi_spacing", "secondary_semi_spacing",
-                 "bogie_semi_wheelbase", "bogie_semi_spacing", "carbody_cg_height", "bogie_cg_height",
-                 "wheelset_cg_height", "secondary_height", "primary_height", "bump_stop_height", "floor_height"),
+    "geometry": (
+        "wheel_radius",
+        "flange_back",
+        "primary_semi_spacing",
+        "secondary_semi_spacing",
+        "bogie_semi_wheelbase",
+        "bogie_semi_spacing",
+        "carbody_cg_height",
+        "bogie_cg_height",
+        "wheelset_cg_height",
+        "secondary_height",
+        "primary_height",
+        "bump_stop_height",
+        "floor_height",
+    ),
     "primary": ("kx", "ky", "kz", "cx", "cy", "cz"),
     "secondary": ("kx", "ky", "kz", "cx", "cy", "cz", "yaw_stiffness", "anti_roll"),
     "bump_stop": ("clearance", "deflection", "force"),
@@ -64,8 +75,9 @@ def load_vehicle(path: str | Path = DEFAULT_FILE) -> VehicleParameters:
             key = f"{group}.{n}"
             entry = raw[group].get(n)
             if not (isinstance(entry, list) and len(entry) == 3):
-                raise InputError(f"vehicle parameter file '{path}': missing value '{key}' "
-                                 "(expected [value, status, source])")
+                raise InputError(
+                    f"vehicle parameter file '{path}': missing value '{key}' (expected [value, status, source])"
+                )
             val, st, src = entry
             try:
                 arr = np.asarray(val, dtype=float)
@@ -77,15 +89,23 @@ def load_vehicle(path: str | Path = DEFAULT_FILE) -> VehicleParameters:
                 raise InputError(f"vehicle parameter file '{path}': '{key}' has status {st!r}, not one of {STATUSES}")
             values[group][n] = float(arr) if arr.ndim == 0 else arr
             status[key], source[key] = st, str(src)
-    for key in ("masses.wheelset", "masses.bogie", "masses.carbody", "geometry.wheel_radius", "primary.kz",
-                "secondary.kz"):
+    for key in (
+        "masses.wheelset",
+        "masses.bogie",
+        "masses.carbody",
+        "geometry.wheel_radius",
+        "primary.kz",
+        "secondary.kz",
+    ):
         g, n = key.split(".")
         if not values[g][n] > 0:
             raise InputError(f"vehicle parameter file '{path}': '{key}' must be positive")
     d, f = values["bump_stop"]["deflection"], values["bump_stop"]["force"]
     if d.shape != f.shape or np.any(np.diff(d) <= 0) or np.any(np.diff(f) < 0):
-        raise InputError(f"vehicle parameter file '{path}': the bump-stop table needs increasing deflections "
-                         "and non-decreasing forces of the same length")
+        raise InputError(
+            f"vehicle parameter file '{path}': the bump-stop table needs increasing deflections "
+            "and non-decreasing forces of the same length"
+        )
     return VehicleParameters(str(raw.get("name", path.stem)), values, status, source, str(path))
 
 

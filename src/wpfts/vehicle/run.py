@@ -17,13 +17,18 @@ from wpfts.vehicle.simulate import RunSettings, Simulation, track_arrays
 
 def settings_from_config(contact: dict, vehicle: dict) -> RunSettings:
     """Run settings from the config's ``contact`` and ``vehicle`` sections (units as in config)."""
-    return RunSettings(creep_model=contact.get("creep_model", "table"), mu=contact.get("mu", 0.3),
-                       G=contact.get("G_GPa", 82.0) * 1e9, nu=contact.get("nu", 0.28),
-                       traction_bound=contact.get("traction_bound", "parabolic"),
-                       polach_extension=contact.get("polach_extension"),
-                       fastsim_grid=tuple(contact.get("fastsim_grid", (20, 20))),
-                       contact_damping=vehicle.get("contact_damping_kNs_per_m", 50.0) * 1e3,
-                       dt=vehicle.get("dt_s", 5e-4), output_hz=vehicle.get("output_hz", 500.0))
+    return RunSettings(
+        creep_model=contact.get("creep_model", "table"),
+        mu=contact.get("mu", 0.3),
+        G=contact.get("G_GPa", 82.0) * 1e9,
+        nu=contact.get("nu", 0.28),
+        traction_bound=contact.get("traction_bound", "parabolic"),
+        polach_extension=contact.get("polach_extension"),
+        fastsim_grid=tuple(contact.get("fastsim_grid", (20, 20))),
+        contact_damping=vehicle.get("contact_damping_kNs_per_m", 50.0) * 1e3,
+        dt=vehicle.get("dt_s", 5e-4),
+        output_hz=vehicle.get("output_hz", 500.0),
+    )
 
 
 def vehicle_on_rails(wheel: Profile, track_params: dict, contact: dict, vehicle: dict, geometry: dict | None = None):
@@ -37,13 +42,24 @@ def vehicle_on_rails(wheel: Profile, track_params: dict, contact: dict, vehicle:
     return model, wrt, settings_from_config(contact, vehicle)
 
 
-def prepare_track_run(wheel: Profile, track_params: dict, track_cfg: dict, irregularities: Irregularities | None,
-                      contact: dict, vehicle: dict, geometry: dict | None = None) -> Simulation:
+def prepare_track_run(
+    wheel: Profile,
+    track_params: dict,
+    track_cfg: dict,
+    irregularities: Irregularities | None,
+    contact: dict,
+    vehicle: dict,
+    geometry: dict | None = None,
+) -> Simulation:
     """The simulation of ``wheel`` (both wheels) on the configured track (``track_params`` as the workflow's
     TRACK_PARAMS, mm; ``track_cfg`` the config's ``track`` section)."""
     model, wrt, settings = vehicle_on_rails(wheel, track_params, contact, vehicle, geometry)
-    layout = design_layout(track_cfg["curves"], track_cfg["straight_m"], track_cfg.get("transitions", "shared"),
-                           track_cfg.get("directions"))
+    layout = design_layout(
+        track_cfg["curves"],
+        track_cfg["straight_m"],
+        track_cfg.get("transitions", "shared"),
+        track_cfg.get("directions"),
+    )
     length = None if vehicle.get("length_km") is None else min(vehicle["length_km"] * 1e3, layout.length)
     track = track_arrays(layout, irregularities, length=length)
     return Simulation(model, wrt, track, vehicle.get("speed_kmh", 200.0) / 3.6, settings=settings)

@@ -16,18 +16,18 @@ import h5py
 import numpy as np
 from scipy.interpolate import CubicSpline
 
-from wpfts.contact.creep import BOUNDS, MODEL_ID, POLACH_2005, check_table_nu, contact_law
+from wpfts.contact.creep import MODEL_ID, POLACH_2005, check_table_nu, contact_law
 from wpfts.contact.kalker import kalker_coefficients
-from wpfts.errors import InputError
-from wpfts.files import H5_LOCKING, atomic_path
-from wpfts.track.irregularities import B_HALF, Irregularities
-from wpfts.track.layout import TrackLayout
 from wpfts.dynamics import layout as K
 from wpfts.dynamics import rk4
 from wpfts.dynamics.arrays import ContactTable, TrackTable, VehicleArrays
 from wpfts.dynamics.bodies import work_size
-from wpfts.vehicle.equations import RigidModel
+from wpfts.errors import InputError
+from wpfts.files import H5_LOCKING, atomic_path
+from wpfts.track.irregularities import B_HALF, Irregularities
+from wpfts.track.layout import TrackLayout
 from wpfts.vehicle.contact_table import WheelRailTable, static_penetration
+from wpfts.vehicle.equations import RigidModel
 from wpfts.vehicle.model import VehicleModel
 from wpfts.vehicle.parameters import G_ACC
 
@@ -46,14 +46,20 @@ class TrackInput:
     description: str
 
 
-def track_arrays(layout: TrackLayout | None = None, irregularities: Irregularities | None = None,
-                 length: float | None = None, ds: float = 0.05, ramp_m: float = 100.0,
-                 ramp_start_m: float = 25.0) -> TrackInput:
+def track_arrays(
+    layout: TrackLayout | None = None,
+    irregularities: Irregularities | None = None,
+    length: float | None = None,
+    ds: float = 0.05,
+    ramp_m: float = 100.0,
+    ramp_start_m: float = 25.0,
+) -> TrackInput:
     """Track table from a layout (default: straight) and irregularities (default: none) over ``length`` m.
 
     The layout's signs (curvature + to the left) are turned into the model's (Y to the right); the
     irregularities are zero up to ``ramp_start_m`` (longer than the vehicle, which starts there) and fade
-    in over the next ``ramp_m`` metres (cosine ramp), so that the run starts in the static equilibrium. The irregularities are interpolated by cubic splines onto the
+    in over the next ``ramp_m`` metres (cosine ramp), so that the run starts in the static equilibrium. The
+    irregularities are interpolated by cubic splines onto the
     fine grid ``ds``: the compiled look-up is linear, and a linear interpolation of the coarser irregularity
     grid (0.25 m) has slope kinks that excite the wheelset on its contact stiffness at V/0.25 m (≈ 220 Hz at
     200 km/h; measured: 6 kN RMS of spurious wheel-load noise, gone with the spline).
@@ -64,8 +70,10 @@ def track_arrays(layout: TrackLayout | None = None, irregularities: Irregulariti
             raise InputError(f"track run: length {L:.0f} m exceeds the layout's {layout.length:.0f} m")
         kl0, h0 = layout.at([0.0, layout.length])
         if np.any(np.abs(kl0) > 1e-12) or np.any(np.abs(h0) > 1e-9):
-            raise InputError("track layout does not close: the track must begin and end on level straight track "
-                             "(zero curvature and cant), so that the vehicle starts and stops in equilibrium")
+            raise InputError(
+                "track layout does not close: the track must begin and end on level straight track "
+                "(zero curvature and cant), so that the vehicle starts and stops in equilibrium"
+            )
     else:
         if length is None or not length > 0:
             raise InputError("track run: a straight track needs a length > 0")
@@ -102,15 +110,23 @@ def polach_set(ext) -> tuple:
     {kA, kS, mu0, A, B} (B in s/m)."""
     if isinstance(ext, str):
         if ext not in POLACH_2005:
-            raise InputError(f"contact.polach_extension '{ext}': one of {', '.join(POLACH_2005)}, a mapping "
-                             "{kA, kS, mu0, A, B}, or null")
+            raise InputError(
+                f"contact.polach_extension '{ext}': one of {', '.join(POLACH_2005)}, a mapping "
+                "{kA, kS, mu0, A, B}, or null"
+            )
         return tuple(POLACH_2005[ext])
     keys = ("kA", "kS", "mu0", "A", "B")
     if not isinstance(ext, dict) or set(ext) != set(keys):
         raise InputError(f"contact.polach_extension {ext!r}: a user set needs exactly the keys {', '.join(keys)}")
     vals = tuple(float(ext[k]) for k in keys)
-    if not (all(np.isfinite(vals)) and vals[0] > 0 and vals[1] > 0 and 0 < vals[2] < 1.5 and 0 < vals[3] <= 1
-            and vals[4] >= 0):
+    if not (
+        all(np.isfinite(vals))
+        and vals[0] > 0
+        and vals[1] > 0
+        and 0 < vals[2] < 1.5
+        and 0 < vals[3] <= 1
+        and vals[4] >= 0
+    ):
         raise InputError(f"contact.polach_extension {ext!r}: needs kA, kS > 0, 0 < mu0 < 1.5, 0 < A <= 1, B >= 0")
     return vals
 
@@ -181,7 +197,7 @@ class RunResult:
         return K.rigid_record(self.nb, self.nw, self.nf)
 
     def _block(self, o):
-        return self.rec[:, o: o + self.nb * K.NQ].reshape(-1, self.nb, K.NQ)
+        return self.rec[:, o : o + self.nb * K.NQ].reshape(-1, self.nb, K.NQ)
 
     @property
     def q(self):
@@ -204,20 +220,20 @@ class RunResult:
     @property
     def y_rel(self):
         o = self.layout.y_rel
-        return self.rec[:, o:o + self.nw]
+        return self.rec[:, o : o + self.nw]
 
     def contact(self, name: str) -> np.ndarray:
         """(n, wheelset, side [right, left], patch slot) array of contact field ``name``."""
         j = CONTACT_FIELDS.index(name)
         o = self.layout.contact
-        c = self.rec[:, o:o + self.nw * 4 * K.NF].reshape(-1, self.nw, 2, 2, K.NF)
+        c = self.rec[:, o : o + self.nw * 4 * K.NF].reshape(-1, self.nw, 2, 2, K.NF)
         return c[..., j]
 
     @property
     def floor_acc(self):
         """(n, position, [longitudinal, lateral, vertical]) floor accelerations, m/s²."""
         o = self.layout.floor
-        return self.rec[:, o:o + 3 * self.nf].reshape(-1, self.nf, 3)
+        return self.rec[:, o : o + 3 * self.nf].reshape(-1, self.nf, 3)
 
     @property
     def fs(self) -> float:
@@ -225,10 +241,18 @@ class RunResult:
 
     def stored(self) -> "StoredRun":
         """The run as :func:`read_run` would return it from its file (same channel names), without the file."""
-        data = {"time/t": self.t, "time/s": self.s, "time/V": self.V, "bodies/q": self.q, "bodies/qd": self.qd,
-                "bodies/qdd": self.qdd, "wheelsets/y_rel": self.y_rel, "wheelsets/omega": self.omega,
-                **{f"contact/{k}": self.contact(k) for k in CONTACT_FIELDS},
-                **{f"floor/{k}": self.floor_acc[:, :, j] for j, k in enumerate(("ax", "ay", "az"))}}
+        data = {
+            "time/t": self.t,
+            "time/s": self.s,
+            "time/V": self.V,
+            "bodies/q": self.q,
+            "bodies/qd": self.qd,
+            "bodies/qdd": self.qdd,
+            "wheelsets/y_rel": self.y_rel,
+            "wheelsets/omega": self.omega,
+            **{f"contact/{k}": self.contact(k) for k in CONTACT_FIELDS},
+            **{f"floor/{k}": self.floor_acc[:, :, j] for j, k in enumerate(("ax", "ay", "az"))},
+        }
         return StoredRun(data, {**self.meta, "status": self.status, "reason": self.reason})
 
     @property
@@ -253,8 +277,15 @@ def run_law(settings: RunSettings):
     """The compiled creep law of ``settings`` (with Polach's 2005 extension, its own μ0 at zero slip
     velocity replaces μ)."""
     ext = settings.polach_extension
-    return contact_law(settings.creep_model, settings.mu, settings.G, settings.nu, settings.fastsim_grid,
-                       settings.traction_bound, polach_set(ext) if ext else None)
+    return contact_law(
+        settings.creep_model,
+        settings.mu,
+        settings.G,
+        settings.nu,
+        settings.fastsim_grid,
+        settings.traction_bound,
+        polach_set(ext) if ext else None,
+    )
 
 
 def creep_rate_coefficient(model: VehicleModel, wrt: WheelRailTable, settings: RunSettings) -> float:
@@ -263,7 +294,8 @@ def creep_rate_coefficient(model: VehicleModel, wrt: WheelRailTable, settings: R
     In the linear (Kalker) limit the creep forces of the centred wheelset at the static load act as dampers:
     laterally 2·G·a·b·C22 / V on the wheelset mass, in yaw 2·G·a·b·C11·b0² / V on its yaw inertia and about
     the axle 2·G·a·b·C11·r0² / V on its polar inertia — the fastest eigenvalues of the wheelset's creep
-    dynamics (the last is the fastest, about 3.3 times the yaw one for the benchmark wheelset). The explicit RK4 step needs λ·dt well below 2.79
+    dynamics (the last is the fastest, about 3.3 times the yaw one for the benchmark wheelset). The explicit RK4
+    step needs λ·dt well below 2.79
     (its stability limit on the real axis); a nonlinear creep law only saturates, so a too large step shows
     as a spurious, bounded oscillation rather than a divergence — hence the check before a run."""
     i0 = int(np.argmin(np.abs(wrt.y)))
@@ -285,8 +317,16 @@ def creep_rate_coefficient(model: VehicleModel, wrt: WheelRailTable, settings: R
 class Simulation:
     """A model on a track with its contact table, ready to integrate; the state can be set and stepped."""
 
-    def __init__(self, model: VehicleModel, wrt: WheelRailTable, track: TrackInput, speed: float,
-                 accel: float = 0.0, settings: RunSettings | None = None, s_start: float | None = None):
+    def __init__(
+        self,
+        model: VehicleModel,
+        wrt: WheelRailTable,
+        track: TrackInput,
+        speed: float,
+        accel: float = 0.0,
+        settings: RunSettings | None = None,
+        s_start: float | None = None,
+    ):
         self.settings = settings or RunSettings()
         self.settings.check()
         if not speed > self.settings.v_min:
@@ -306,10 +346,13 @@ class Simulation:
         self.y_max = min(self.settings.y_max, abs(wrt.y[0]) - wrt.dy, wrt.y[-1] - wrt.dy)
         self.par = _pars(speed, accel, self.s_start, self.settings.v_min, self.y_max)
         self.law = run_law(self.settings)
-        self.arrays = RigidModel(VehicleArrays(self.bodies, model.ws, model.eli, model.elf, model.rof, model.bump,
-                                               model.floor),
-                                 TrackTable(track.table, track.ds), ContactTable(wrt.ctab, wrt.y0, wrt.dy, alpha),
-                                 self.law, self.par)
+        self.arrays = RigidModel(
+            VehicleArrays(self.bodies, model.ws, model.eli, model.elf, model.rof, model.bump, model.floor),
+            TrackTable(track.table, track.ds),
+            ContactTable(wrt.ctab, wrt.y0, wrt.dy, alpha),
+            self.law,
+            self.par,
+        )
         self.work = np.empty(work_size(model.nb))
         self.creep_rate = creep_rate_coefficient(model, wrt, self.settings)
         self.state = np.zeros(2 * model.nb * K.NQ)
@@ -367,7 +410,8 @@ class Simulation:
             raise InputError(
                 f"vehicle.dt_s = {dt:g} s is too large for a run down to {v_lowest * 3.6:.1f} km/h: the creep forces "
                 f"damp the wheelsets at {rate:.0f} 1/s there and the explicit RK4 step needs rate × dt <= {lim:g}; "
-                f"use vehicle.dt_s <= {lim / rate:.2g} s, or run above {self.creep_rate * dt / lim * 3.6:.1f} km/h")
+                f"use vehicle.dt_s <= {lim / rate:.2g} s, or run above {self.creep_rate * dt / lim * 3.6:.1f} km/h"
+            )
 
     def distance_to_time(self, distance: float) -> float:
         V0, a = self.par[K.P_V0], self.par[K.P_ACC]
@@ -378,8 +422,9 @@ class Simulation:
             return -V0 / a
         return (-V0 + np.sqrt(disc)) / a
 
-    def run(self, distance: float | None = None, chunk_s: float = 1.0, stop=None, log=None,
-            duration: float | None = None) -> RunResult:
+    def run(
+        self, distance: float | None = None, chunk_s: float = 1.0, stop=None, log=None, duration: float | None = None
+    ) -> RunResult:
         """Integrate over ``distance`` m from the start (default: to the end of the track), or, with
         ``duration``, for that many seconds from the current time (a run continued in segments).
         ``stop(result_so_far)`` may return a reason string to end the run early (checked after every chunk)."""
@@ -394,8 +439,12 @@ class Simulation:
             if dist > self.available + 1e-6:
                 raise InputError(f"run distance {dist:.0f} m exceeds the {self.available:.0f} m the track allows")
             T = self.distance_to_time(dist)
-        self._check_step(max(min(self.par[K.P_V0] + self.par[K.P_ACC] * (self.t + T),
-                                 self.par[K.P_V0] + self.par[K.P_ACC] * self.t), st_.v_min))
+        self._check_step(
+            max(
+                min(self.par[K.P_V0] + self.par[K.P_ACC] * (self.t + T), self.par[K.P_V0] + self.par[K.P_ACC] * self.t),
+                st_.v_min,
+            )
+        )
         rec_every = self.rec_every
         n_total = int(np.floor(T / st_.dt))
         nrec = self.record_size
@@ -406,8 +455,9 @@ class Simulation:
         t0 = time.perf_counter()
         while done < n_total:
             n = min(chunk, n_total - done)
-            status, steps, made = rk4.integrate(self.state, self.t, n, st_.dt, rec_every, rec[j:], self.arrays,
-                                                self.work)
+            status, steps, made = rk4.integrate(
+                self.state, self.t, n, st_.dt, rec_every, rec[j:], self.arrays, self.work
+            )
             j += made
             done += steps
             self.t += steps * st_.dt
@@ -423,10 +473,12 @@ class Simulation:
         wall = time.perf_counter() - t0
         if status == K.DERAILED:
             o = K.rigid_record(self.model.nb, self.model.nw, self.model.floor.shape[0]).y_rel
-            yr = rec[max(j - 1, 0), o: o + self.model.nw]
-            reason = (f"derailed at t = {self.t:.3f} s: a wheelset's lateral displacement relative to the rails "
-                      f"left the contact table (|y| > {self.y_max * 1e3:.1f} mm; last recorded "
-                      f"{np.round(yr * 1e3, 2).tolist()} mm)")
+            yr = rec[max(j - 1, 0), o : o + self.model.nw]
+            reason = (
+                f"derailed at t = {self.t:.3f} s: a wheelset's lateral displacement relative to the rails "
+                f"left the contact table (|y| > {self.y_max * 1e3:.1f} mm; last recorded "
+                f"{np.round(yr * 1e3, 2).tolist()} mm)"
+            )
         elif status == K.DIVERGED:
             reason = f"diverged at t = {self.t:.3f} s: the state became non-finite (step {st_.dt:g} s too large?)"
         elif status == K.TOO_SLOW:
@@ -443,14 +495,24 @@ class Simulation:
 
     def _result(self, rec, wall, status, reason):
         m = self.model
-        meta = dict(output_hz=1.0 / (self.rec_every * self.settings.dt),
-                    dt=self.settings.dt, creep_model=self.settings.creep_model, mu=self.settings.mu,
-                    speed0=float(self.par[K.P_V0]), accel=float(self.par[K.P_ACC]), s_start=self.s_start,
-                    static_approach=self.dz0, wheel_load=m.wheel_load, r_ref=self.wrt.r_ref,
-                    track=self.track.description, contact_damping=self.settings.contact_damping,
-                    body_x=m.bodies[:, K.B_X].tolist(), wheelset_bodies=m.ws.tolist(),
-                    compile_s=self.compile_s, **{
-                        f"table_{k}": str(v) for k, v in self.wrt.meta.items()})
+        meta = dict(
+            output_hz=1.0 / (self.rec_every * self.settings.dt),
+            dt=self.settings.dt,
+            creep_model=self.settings.creep_model,
+            mu=self.settings.mu,
+            speed0=float(self.par[K.P_V0]),
+            accel=float(self.par[K.P_ACC]),
+            s_start=self.s_start,
+            static_approach=self.dz0,
+            wheel_load=m.wheel_load,
+            r_ref=self.wrt.r_ref,
+            track=self.track.description,
+            contact_damping=self.settings.contact_damping,
+            body_x=m.bodies[:, K.B_X].tolist(),
+            wheelset_bodies=m.ws.tolist(),
+            compile_s=self.compile_s,
+            **{f"table_{k}": str(v) for k, v in self.wrt.meta.items()},
+        )
         return RunResult(rec, m.nb, m.nw, m.floor.shape[0], m.names, m.floor_names, status, reason, wall, meta)
 
 
@@ -473,19 +535,26 @@ def write_run(res: RunResult, path: str | os.PathLike, attrs: dict | None = None
             g.attrs["names"] = res.body_names
             g.attrs["coordinates"] = ["y", "z", "roll", "pitch", "yaw"]
             g.attrs["pitch_of_wheelsets"] = "rotation about the axle beyond V t / r0 (rolling sense)"
-            for name, data, u in (("q", res.q, "m, m, rad, rad, rad"), ("qd", res.qd, "per s"),
-                                  ("qdd", res.qdd, "per s^2")):
+            for name, data, u in (
+                ("q", res.q, "m, m, rad, rad, rad"),
+                ("qd", res.qd, "per s"),
+                ("qdd", res.qdd, "per s^2"),
+            ):
                 ds(g, name, data, u, "f4")
             g = f.create_group("wheelsets")
             ds(g, "y_rel", res.y_rel, "m")
             ds(g, "omega", res.omega, "rad/s")
-            g.attrs["description"] = ("y_rel: lateral displacement relative to the rails (+ right); omega: rotation "
-                                      "speed about the axle (rolling sense); front to rear")
+            g.attrs["description"] = (
+                "y_rel: lateral displacement relative to the rails (+ right); omega: rotation "
+                "speed about the axle (rolling sense); front to rear"
+            )
             g = f.create_group("contact")
             g.attrs["layout"] = "(sample, wheelset front to rear, side [right, left], patch slot [0, 1])"
-            g.attrs["convention"] = ("forces on the wheel in the contact plane (Fx, Fy, Mz); Q, Y the wheel's force "
-                                     "on the rail in the track frame (Q + down, Y + right); Tgamma = frictional "
-                                     "work per distance, frictional power = Tgamma * V")
+            g.attrs["convention"] = (
+                "forces on the wheel in the contact plane (Fx, Fy, Mz); Q, Y the wheel's force "
+                "on the rail in the track frame (Q + down, Y + right); Tgamma = frictional "
+                "work per distance, frictional power = Tgamma * V"
+            )
             for name, u in zip(CONTACT_FIELDS, CONTACT_UNITS):
                 ds(g, name, res.contact(name), u, "f4")
             g = f.create_group("floor")

@@ -40,8 +40,7 @@ from wpfts.errors import InputError
 #: Jendel's dry wear map (Jendel 2002, as quoted in ``shared/reference/vehicle_contact.md`` §3.3: ranges
 #: k1 300–400, k2 1–10, k3 30–40, k4 1–10, all ×1e-4): the middle of each range, and the bounds p > 0.8 H,
 #: v = 0.2 and 0.7 m/s. Order: k1, k2, k3, k4, pressure bound (× H), v12, v23 (m/s).
-JENDEL_MAP = {"k1": 350e-4, "k2": 5.5e-4, "k3": 35e-4, "k4": 5.5e-4, "p_seizure_H": 0.8,
-              "v1_m_s": 0.2, "v2_m_s": 0.7}
+JENDEL_MAP = {"k1": 350e-4, "k2": 5.5e-4, "k3": 35e-4, "k4": 5.5e-4, "p_seizure_H": 0.8, "v1_m_s": 0.2, "v2_m_s": 0.7}
 #: wheel hardness, GPa: ER7 wheel steel (EN 13262: rim at least 245 HB; about 280 HV in service = 2.75 GPa)
 HARDNESS_GPA = 2.75
 LAWS = ("archard", "usfd")
@@ -80,8 +79,9 @@ class WearLaw:
 
     def arrays(self) -> tuple[np.ndarray, np.ndarray]:
         """(material, map) arrays of the kernel."""
-        mat = np.array([self.G, self.nu, self.hardness, LAWS.index(self.law), self.nx, self.ny, BOUNDS[self.bound]],
-                       float)
+        mat = np.array(
+            [self.G, self.nu, self.hardness, LAWS.index(self.law), self.nx, self.ny, BOUNDS[self.bound]], float
+        )
         wmap = np.array([*self.k, self.p_seizure_H * self.hardness, *self.v_bounds], float)
         return mat, wmap
 
@@ -117,8 +117,29 @@ def _strip_depths(pw, mat, wmap, grids, depth):
     c = kalker_kernel(a, b, mat[M_NU], TABLE)
     px, py, sx, sy, w = grids
     xi, eta, phi = pw[PW_XI], pw[PW_ETA], pw[PW_PHI]
-    Fx, Fy, Mz = fastsim_kernel(a, b, N, pw[PW_MU], mat[M_G], c[0], c[1], c[2], xi, eta, phi, nx, ny,
-                                int(mat[M_BOUND]), 1.0, True, px, py, sx, sy, w)
+    Fx, Fy, Mz = fastsim_kernel(
+        a,
+        b,
+        N,
+        pw[PW_MU],
+        mat[M_G],
+        c[0],
+        c[1],
+        c[2],
+        xi,
+        eta,
+        phi,
+        nx,
+        ny,
+        int(mat[M_BOUND]),
+        1.0,
+        True,
+        px,
+        py,
+        sx,
+        sy,
+        w,
+    )
     parabolic = int(mat[M_BOUND]) == PARABOLIC
     p0 = 2.0 * N / (np.pi * a * b) if parabolic else 3.0 * N / (2.0 * np.pi * a * b)
     dy = 2.0 * b / ny
@@ -235,8 +256,9 @@ def run_wear(run, profile, law: WearLaw, mu: float, r0: float, dsigma: float = 1
     if not (0 < mu < 1.5 and r0 > 0 and dsigma > 0):
         raise InputError(f"wear: need 0 < mu < 1.5, r0 > 0, grid step > 0 (got {mu}, {r0}, {dsigma})")
     sig_pts = arc_length(profile)
-    rows, wheels = patch_rows(run, lambda y: np.interp(y, profile.y, sig_pts), lambda y: r0 + profile.z_at(y), mu,
-                              every)
+    rows, wheels = patch_rows(
+        run, lambda y: np.interp(y, profile.y, sig_pts), lambda y: r0 + profile.z_at(y), mu, every
+    )
     sigma = np.arange(0.0, sig_pts[-1] + 0.5 * dsigma, dsigma)
     out = np.zeros((len(wheels), sigma.size))
     volume = np.zeros(len(wheels))

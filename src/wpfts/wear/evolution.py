@@ -30,9 +30,22 @@ from wpfts.wear.update import smooth_wear, worn_profile
 
 WHEEL_CHOICES = ("all", "leading")
 #: columns of the evolution table and their units
-UNITS = {"km": "km", "step": "1", "max_depth_mm": "mm", "worn_area_mm2": "mm^2", "Sh_mm": "mm", "Sd_mm": "mm",
-         "qR_mm": "mm", "conicity_3mm": "1", "CCI": "1/mm", "run_status": "", "step_km": "km",
-         "max_rate_mm_per_10000km": "mm/10000km", "smoothing_factor": "1", "wall_time_s": "s"}
+UNITS = {
+    "km": "km",
+    "step": "1",
+    "max_depth_mm": "mm",
+    "worn_area_mm2": "mm^2",
+    "Sh_mm": "mm",
+    "Sd_mm": "mm",
+    "qR_mm": "mm",
+    "conicity_3mm": "1",
+    "CCI": "1/mm",
+    "run_status": "",
+    "step_km": "km",
+    "max_rate_mm_per_10000km": "mm/10000km",
+    "smoothing_factor": "1",
+    "wall_time_s": "s",
+}
 
 
 @dataclass(frozen=True)
@@ -65,20 +78,32 @@ class WearSettings:
     def from_config(cls, w: dict, contact: dict) -> "WearSettings":
         """From the config's ``wear`` and ``contact`` sections (the contact model's G, ν, FASTSIM grid)."""
         m = w.get("jendel_map") or {}
-        law = WearLaw(law=w.get("law", "archard"), hardness=w.get("hardness_GPa", 2.75) * 1e9,
-                      k=tuple(float(m.get(k, d)) for k, d in (("k1", 350e-4), ("k2", 5.5e-4), ("k3", 35e-4),
-                                                               ("k4", 5.5e-4))),
-                      p_seizure_H=m.get("p_seizure_H", 0.8), v_bounds=(m.get("v1_m_s", 0.2), m.get("v2_m_s", 0.7)),
-                      G=contact.get("G_GPa", 82.0) * 1e9, nu=contact.get("nu", 0.28),
-                      nx=int(contact.get("fastsim_grid", (20, 20))[0]), ny=int(contact.get("fastsim_grid", (20, 20))[1]),
-                      bound=contact.get("traction_bound", "parabolic"))
+        law = WearLaw(
+            law=w.get("law", "archard"),
+            hardness=w.get("hardness_GPa", 2.75) * 1e9,
+            k=tuple(float(m.get(k, d)) for k, d in (("k1", 350e-4), ("k2", 5.5e-4), ("k3", 35e-4), ("k4", 5.5e-4))),
+            p_seizure_H=m.get("p_seizure_H", 0.8),
+            v_bounds=(m.get("v1_m_s", 0.2), m.get("v2_m_s", 0.7)),
+            G=contact.get("G_GPa", 82.0) * 1e9,
+            nu=contact.get("nu", 0.28),
+            nx=int(contact.get("fastsim_grid", (20, 20))[0]),
+            ny=int(contact.get("fastsim_grid", (20, 20))[1]),
+            bound=contact.get("traction_bound", "parabolic"),
+        )
         sm = w.get("smoothing") or {}
         total = float(w.get("total_km", 150000.0))
         save = w.get("save_km")
-        return cls(total_km=total, threshold_mm=float(w.get("threshold_mm", 0.1)), wheels=w.get("wheels", "all"),
-                   moving_mm=sm.get("moving_mm", 1.0), lowess_mm=sm.get("lowess_mm", 3.0),
-                   save_km=tuple(float(k) for k in (save if save is not None else (total,))),
-                   sample_hz=w.get("sample_hz", 100.0), max_steps=int(w.get("max_steps", 2000)), law=law)
+        return cls(
+            total_km=total,
+            threshold_mm=float(w.get("threshold_mm", 0.1)),
+            wheels=w.get("wheels", "all"),
+            moving_mm=sm.get("moving_mm", 1.0),
+            lowess_mm=sm.get("lowess_mm", 3.0),
+            save_km=tuple(float(k) for k in (save if save is not None else (total,))),
+            sample_hz=w.get("sample_hz", 100.0),
+            max_steps=int(w.get("max_steps", 2000)),
+            law=law,
+        )
 
     def wheel_rows(self, nw: int) -> list[int]:
         return list(range(2 * nw)) if self.wheels == "all" else [0, 1]
@@ -100,15 +125,20 @@ class WearHistory:
 
 
 def _state_row(km, step, profile, measure, run, depth, dsig, extra) -> dict:
-    row = {"km": km, "step": step, "max_depth_mm": float(depth.max() * 1e3) if depth.size else 0.0,
-           "worn_area_mm2": float(depth.sum() * dsig * 1e6)}
+    row = {
+        "km": km,
+        "step": step,
+        "max_depth_mm": float(depth.max() * 1e3) if depth.size else 0.0,
+        "worn_area_mm2": float(depth.sum() * dsig * 1e6),
+    }
     row.update(measure(profile, run))
     row.update(extra)
     return row
 
 
-def wear_evolution(wheel: Profile, simulate, measure, settings: WearSettings, r0: float, mu: float,
-                   on_step=None, log=print) -> WearHistory:
+def wear_evolution(
+    wheel: Profile, simulate, measure, settings: WearSettings, r0: float, mu: float, on_step=None, log=print
+) -> WearHistory:
     """Wear ``wheel`` over ``settings.total_km``.
 
     ``simulate(profile)`` runs the track on a profile and returns a ``RunResult``; ``measure(profile, run)``
@@ -127,16 +157,27 @@ def wear_evolution(wheel: Profile, simulate, measure, settings: WearSettings, r0
         run = res.stored() if res.status == "ok" else None
         if run is None:
             hist.status, hist.reason = f"run {res.status}", f"at {km:.0f} km: {res.reason}"
-            hist.rows.append(_state_row(km, step, profile, measure, None, depth if depth is not None else np.zeros(0),
-                                        1e-4, {"run_status": res.status}))
+            hist.rows.append(
+                _state_row(
+                    km,
+                    step,
+                    profile,
+                    measure,
+                    None,
+                    depth if depth is not None else np.zeros(0),
+                    1e-4,
+                    {"run_status": res.status},
+                )
+            )
             break
         every = max(1, int(round(float(res.fs) / settings.sample_hz)))
         rw = run_wear(run, profile, settings.law, mu, r0, every=every)
         if sigma is None:
             sigma, depth = rw.sigma, np.zeros_like(rw.sigma)
         dsig = float(sigma[1] - sigma[0])
-        d, factor = smooth_wear(rw.mean_depth(settings.wheel_rows(len(rw.wheels) // 2)), dsig, settings.moving_mm,
-                                settings.lowess_mm)
+        d, factor = smooth_wear(
+            rw.mean_depth(settings.wheel_rows(len(rw.wheels) // 2)), dsig, settings.moving_mm, settings.lowess_mm
+        )
         rate = d / (rw.distance * 1e-3)  # m per km
         extra = {"run_status": "ok", "max_rate_mm_per_10000km": float(rate.max() * 1e7), "smoothing_factor": factor}
         hist.rows.append(_state_row(km, step, profile, measure, run, depth, dsig, extra))
@@ -153,8 +194,13 @@ def wear_evolution(wheel: Profile, simulate, measure, settings: WearSettings, r0
         inc = np.zeros_like(sigma)
         inc[:n] = rate[:n] * dkm
         try:
-            profile = worn_profile(profile, sigma, inc, f"{wheel.name}_{km + dkm:.0f}km",
-                                   f"{wheel.name} worn over {km + dkm:.0f} km (wpfts wear)")
+            profile = worn_profile(
+                profile,
+                sigma,
+                inc,
+                f"{wheel.name}_{km + dkm:.0f}km",
+                f"{wheel.name} worn over {km + dkm:.0f} km (wpfts wear)",
+            )
         except InputError as e:
             hist.status, hist.reason = "profile update failed", f"at {km:.0f} km: {e}"
             break
@@ -166,11 +212,17 @@ def wear_evolution(wheel: Profile, simulate, measure, settings: WearSettings, r0
         if any(abs(km - t) < 1e-6 for t in settings.save_km):
             hist.saved[round(km)] = profile
         hist.final, hist.sigma, hist.depth = profile, sigma, depth
-        log(f"wear step {step}: {km:.0f} km (+{dkm:.0f} km), max depth {depth.max() * 1e3:.3f} mm, "
-            f"{time.perf_counter() - ts:.1f} s")
+        log(
+            f"wear step {step}: {km:.0f} km (+{dkm:.0f} km), max depth {depth.max() * 1e3:.3f} mm, "
+            f"{time.perf_counter() - ts:.1f} s"
+        )
         if on_step is not None:
             on_step(hist)
-    hist.final, hist.sigma, hist.depth = profile, sigma if sigma is not None else np.zeros(0), depth if depth is not None else np.zeros(0)
+    hist.final, hist.sigma, hist.depth = (
+        profile,
+        sigma if sigma is not None else np.zeros(0),
+        depth if depth is not None else np.zeros(0),
+    )
     hist.wall_time = time.perf_counter() - t0
     return hist
 
@@ -217,7 +269,13 @@ def reprofiling(rows: list, limits: dict, conicity_limit: float | None) -> dict:
         k, why = min(found)
         return {"reprofiling_km": k, "reprofiling_reason": why}
     last = rows[-1] if rows else {}
-    return {"reprofiling_km": None,
-            "reprofiling_reason": "beyond {:.0f} km: Sh {:.2f}, Sd {:.2f}, qR {:.2f} mm, conicity {:.3f}".format(
-                last.get("km", 0.0), last.get("Sh_mm", np.nan), last.get("Sd_mm", np.nan), last.get("qR_mm", np.nan),
-                last.get("conicity_3mm", np.nan))}
+    return {
+        "reprofiling_km": None,
+        "reprofiling_reason": "beyond {:.0f} km: Sh {:.2f}, Sd {:.2f}, qR {:.2f} mm, conicity {:.3f}".format(
+            last.get("km", 0.0),
+            last.get("Sh_mm", np.nan),
+            last.get("Sd_mm", np.nan),
+            last.get("qR_mm", np.nan),
+            last.get("conicity_3mm", np.nan),
+        ),
+    }

@@ -47,8 +47,13 @@ def profile_measures(track_params: dict, geometry: dict | None, cci: dict | None
     def measure(profile: Profile, run) -> dict:
         dims = flange_dimensions(profile).as_mm()
         table = track_geometry(profile, **track_params).table(y=grid, roll=g.get("roll", True))
-        out = {"Sh_mm": dims["Sh_mm"], "Sd_mm": dims["Sd_mm"], "qR_mm": dims["qR_mm"],
-               "conicity_3mm": nominal_conicity(table.y, table["dr"]), "CCI": np.nan}
+        out = {
+            "Sh_mm": dims["Sh_mm"],
+            "Sd_mm": dims["Sd_mm"],
+            "qR_mm": dims["qR_mm"],
+            "conicity_3mm": nominal_conicity(table.y, table["dr"]),
+            "CCI": np.nan,
+        }
         if run is not None:
             centres, dens, _ = displacement_distribution(run)
             out["CCI"] = mbs_cci(table.y * 1e3, table["s_right"] * 1e3, centres, dens, c.get("window_mm", 0.1))["CCI"]
@@ -62,17 +67,24 @@ def write_history(hist: WearHistory, out: Path, summary: dict) -> None:
     out.mkdir(parents=True, exist_ok=True)
     df = pd.DataFrame(hist.rows)
     write_parquet(df, out / "evolution.parquet", {k: v for k, v in UNITS.items() if k in df.columns})
-    write_csv_table(df, out / "evolution.csv", "long-term wear: one row per profile state (wpfts wear); units: "
-                    + ", ".join(f"{k} {v}" for k, v in UNITS.items() if k in df.columns and v))
+    write_csv_table(
+        df,
+        out / "evolution.csv",
+        "long-term wear: one row per profile state (wpfts wear); units: "
+        + ", ".join(f"{k} {v}" for k, v in UNITS.items() if k in df.columns and v),
+    )
     write_profile(hist.final, out / "worn.csv")
     write_profile(hist.final, out / "worn.prw")
     for km, p in hist.saved.items():
         write_profile(p, out / f"worn_{km}km.csv")
         write_profile(p, out / f"worn_{km}km.prw")
     y = np.interp(hist.sigma, arc_length(hist.final), hist.final.y) if hist.depth.size else np.zeros(0)
-    write_csv_table(pd.DataFrame({"sigma_mm": hist.sigma * 1e3, "y_mm": y * 1e3, "depth_mm": hist.depth * 1e3}),
-                    out / "depth.csv", "cumulative wear depth normal to the profile against its arc length from "
-                    "the first point (sigma) and the worn profile's lateral position y (EN 13715), mm")
+    write_csv_table(
+        pd.DataFrame({"sigma_mm": hist.sigma * 1e3, "y_mm": y * 1e3, "depth_mm": hist.depth * 1e3}),
+        out / "depth.csv",
+        "cumulative wear depth normal to the profile against its arc length from "
+        "the first point (sigma) and the worn profile's lateral position y (EN 13715), mm",
+    )
     with atomic_path(out / "summary.json") as tmp:
         tmp.write_text(json.dumps(summary, indent=1))
 
@@ -81,14 +93,31 @@ def summarise(hist: WearHistory, limits: dict, conicity_limit, wall_time: float,
     rows = hist.rows
     doc = {k: [float(r.get(k, np.nan)) for r in rows] for k in SERIES}
     doc.update(reprofiling(rows, limits, conicity_limit))
-    doc.update(steps=max((int(r["step"]) for r in rows), default=0),
-               wall_time_s=wall_time, status=hist.status, reason=hist.reason, profile=name)
+    doc.update(
+        steps=max((int(r["step"]) for r in rows), default=0),
+        wall_time_s=wall_time,
+        status=hist.status,
+        reason=hist.reason,
+        profile=name,
+    )
     return json.loads(json.dumps(doc).replace("NaN", "null"))
 
 
-def configured_wear(wheel: Profile, out: Path, *, track_params: dict, track_cfg: dict, irregularities, contact: dict,
-                    vehicle: dict, geometry: dict | None, cci: dict | None, wear: dict, limits: dict,
-                    log=print) -> dict:
+def configured_wear(
+    wheel: Profile,
+    out: Path,
+    *,
+    track_params: dict,
+    track_cfg: dict,
+    irregularities,
+    contact: dict,
+    vehicle: dict,
+    geometry: dict | None,
+    cci: dict | None,
+    wear: dict,
+    limits: dict,
+    log=print,
+) -> dict:
     """Wear ``wheel`` as configured; writes the files into ``out`` after every step; returns the summary."""
     settings = WearSettings.from_config(wear, contact)
     conicity_limit = wear.get("conicity_limit")
@@ -103,8 +132,9 @@ def configured_wear(wheel: Profile, out: Path, *, track_params: dict, track_cfg:
 
     ext = contact.get("polach_extension")
     mu = float(polach_set(ext)[2] if ext else contact.get("mu", 0.3))  # the friction the runs use
-    hist = wear_evolution(wheel, simulate, measure, settings, r0=track_params.get("r0_mm", 460.0) * 1e-3, mu=mu,
-                          on_step=on_step, log=log)
+    hist = wear_evolution(
+        wheel, simulate, measure, settings, r0=track_params.get("r0_mm", 460.0) * 1e-3, mu=mu, on_step=on_step, log=log
+    )
     summary = summarise(hist, limits, conicity_limit, hist.wall_time, wheel.name)
     write_history(hist, out, summary)
     return summary

@@ -46,7 +46,9 @@ def lowess(d: np.ndarray, width: int) -> np.ndarray:
     return np.convolve(d, w / w.sum(), mode="same")
 
 
-def smooth_wear(depth: np.ndarray, step: float, moving_mm: float = 1.0, lowess_mm: float = 3.0) -> tuple[np.ndarray, float]:
+def smooth_wear(
+    depth: np.ndarray, step: float, moving_mm: float = 1.0, lowess_mm: float = 3.0
+) -> tuple[np.ndarray, float]:
     """(smoothed depth, the factor applied to keep the worn area) of a depth on a grid of ``step`` (m)."""
     depth = np.asarray(depth, float)
     if not (moving_mm >= 0 and lowess_mm >= 0 and step > 0):
@@ -68,8 +70,10 @@ def worn_profile(profile: Profile, sigma: np.ndarray, depth: np.ndarray, name: s
     z = profile.z - s / norm
     if np.any(np.diff(y) <= 0):
         i = int(np.flatnonzero(np.diff(y) <= 0)[0])
-        raise InputError(f"wheel profile '{profile.name}': the worn profile turns back near y = {y[i] * 1e3:.2f} mm "
-                         "(the wear of one step is too uneven for the point spacing: lower wear.threshold_mm)")
+        raise InputError(
+            f"wheel profile '{profile.name}': the worn profile turns back near y = {y[i] * 1e3:.2f} mm "
+            "(the wear of one step is too uneven for the point spacing: lower wear.threshold_mm)"
+        )
     moved = Profile(y, z, name, source, profile.kind)
     grid = profile.y[(profile.y >= y[0]) & (profile.y <= y[-1])]
     return Profile(grid, moved.z_at(grid), name, source, profile.kind)
