@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from wpfts.dynamics.layout import B_FZ, B_HEIGHT, B_IX, B_IY, B_IZ, B_MASS, B_PITCH, B_R0, B_X, NQ
+from wpfts.dynamics.layout import B_APPROACH, B_FZ, B_HEIGHT, B_IX, B_IY, B_IZ, B_MASS, B_PITCH, B_R0, B_X, NQ
 
 
 def work_size(nb: int) -> int:
@@ -36,11 +36,10 @@ def lookup(tab, ds, s, col):
 
 
 @njit(cache=True, inline="always")
-def track_frames(s, vehicle, track, work):
-    """Track frame of every body at distance s into work[6 b: 6 b + 6] (curvature, cant, heading, Yc,
-    cant rate, curvature rate) and zeroed force slots work[6 nb + NQ b: …]."""
-    bodies = vehicle.bodies
-    trk, trk_ds = track.table, track.ds
+def track_frames(s, bodies, trk, trk_ds, work):
+    """Track frame of every body at distance s on the track table ``trk`` (step ``trk_ds``) into
+    work[6 b: 6 b + 6] (curvature, cant, heading, Yc, cant rate, curvature rate) and zeroed force slots
+    work[6 nb + NQ b: …]."""
     nb = bodies.shape[0]
     fo = 6 * nb
     for b in range(nb):
@@ -54,12 +53,12 @@ def track_frames(s, vehicle, track, work):
 
 
 @njit(cache=True, inline="always")
-def suspension_forces(x, V, vehicle, work, elforce):
-    """Forces and moments of the suspension elements on the bodies, added into work's force slots; with
-    ``elforce`` of three entries per element, each element's force on its child (x, y, z; parent frame) is kept
-    there (an empty array: nothing kept)."""
-    bodies, eli, elf = vehicle.bodies, vehicle.elements, vehicle.element_data
-    rof, bump = vehicle.rotational, vehicle.bump_stops
+def suspension_forces(x, V, bodies, eli, elf, rof, bump, work, elforce):
+    """Forces and moments of the suspension elements (the :class:`~wpfts.dynamics.arrays.VehicleArrays`
+    ``elements``, ``element_data``, ``rotational``, ``bump_stops``) on the bodies, added into work's force
+    slots; with ``elforce`` of three entries per element, each element's force on its child (x, y, z; parent
+    frame) is kept there (an empty array: nothing kept). Arrays, not the named tuple: numba counts a
+    reference for every array of a named tuple handed to an inlined function."""
     nb = bodies.shape[0]
     nbq = nb * NQ
     fo = 6 * nb
@@ -217,3 +216,24 @@ def accelerations(x, dx, V, acc, g, bodies, work):
             dx[ib + 3] = 0.0
             dx[nbq + ib + 3] = 0.0
         dx[nbq + ib + 4] = Mz / bodies[b, B_IZ]
+
+
+@njit(cache=True, inline="always")
+def wheelset_on_rails(x, b, s, V, bodies, trk, trk_ds, work):
+    """The rigid wheelset (body b) relative to the rails at distance s: lateral displacement and rate, height
+    and roll and their rates, and the yaw rate in the track frame (arrays, not named tuples: this runs per
+    wheelset inside the contact loop)."""
+    nbq = bodies.shape[0] * NQ
+    ib = b * NQ
+    sb = s + bodies[b, B_X]
+    yi, dyi = lookup(trk, trk_ds, sb, 4)
+    zi, dzi = lookup(trk, trk_ds, sb, 5)
+    ri, dri = lookup(trk, trk_ds, sb, 6)
+    yrel = x[ib] - yi
+    yreld = x[nbq + ib] - V * dyi
+    Dz = x[ib + 1] + bodies[b, B_APPROACH] - zi  # wheelset height and roll relative to the rails
+    Dzd = x[nbq + ib + 1] - V * dzi
+    Dp = x[ib + 2] - ri
+    Dpd = x[nbq + ib + 2] - V * dri
+    psit = x[nbq + ib + 4] + V * work[6 * b]
+    return yrel, yreld, Dz, Dzd, Dp, Dpd, psit

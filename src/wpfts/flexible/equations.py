@@ -23,9 +23,8 @@ from numba import njit
 
 from wpfts.contact.creep import creep_kernel
 from wpfts.dynamics import rk4
-from wpfts.dynamics.bodies import accelerations, lookup, suspension_forces, track_frames
+from wpfts.dynamics.bodies import accelerations, suspension_forces, track_frames, wheelset_on_rails
 from wpfts.dynamics.layout import (
-    B_APPROACH,
     B_IY,
     B_R0,
     B_X,
@@ -263,39 +262,6 @@ def _scratch_views(scratch, nb, ne, nw, nm, ntv, ntl):
 
 
 @njit(cache=True, inline="always")
-def _wheel_state(x, k, side, V, s, model, shapes):
-    """Wheel (k, side) relative to the rails: lateral displacement and rate, height and roll and their
-    rates (with the wheel's and the rail's elastic motion and the out-of-roundness), the elastic motion of
-    the wheel at its contact, and the rails' displacements and rates and Δr there."""
-    bodies, flex, trk = model.vehicle.bodies, model.flex, model.track.table
-    nb, nw, nm = bodies.shape[0], model.vehicle.wheelsets.shape[0], flex.wheel_omega.size
-    ntv, ntl = flex.rail_v.omega.size, flex.rail_l.omega.size
-    lay = flex_state(nb, nw, nm, ntv, ntl)
-    nbq = nb * NQ
-    b = model.vehicle.wheelsets[k]
-    ib = b * NQ
-    sb = s + bodies[b, B_X]
-    yi, dyi = lookup(trk, model.track.ds, sb, 4)
-    zi, dzi = lookup(trk, model.track.ds, sb, 5)
-    ri, dri = lookup(trk, model.track.ds, sb, 6)
-    r0 = bodies[b, B_R0]
-    Om = V / r0 + x[lay.spin_rate + k]
-    theta = (s - model.par[P_S0]) / r0 + x[lay.spin + k]  # rolling angle
-    wheel = _wheel_point(x, lay, nw, nm, k, side, flex.wheel_shapes, r0)
-    uy, uz, vx, vy_, vz, pse, cam, camd = wheel
-    wr, wrt, wrx = _rail_under_wheel(x, lay.rail_v, lay.rail_v_rates, ntv, side, shapes[0], shapes[1])
-    vr, vrt, vrx = _rail_under_wheel(x, lay.rail_l, lay.rail_l_rates, ntl, side, shapes[2], shapes[3])
-    fac, dfac = _oor_fade(s, model.par[P_S0], V, flex.oor_ramp)
-    dr, drd = _radius_deviation(flex.oor, k, side, theta, fac, dfac, Om)
-    yrel = x[ib] - yi + uy - vr
-    yreld = x[nbq + ib] - V * dyi + vy_ - (vrt + V * vrx)
-    Dzs = x[ib + 1] + bodies[b, B_APPROACH] - zi + uz - wr + dr
-    Dzsd = x[nbq + ib + 1] - V * dzi + vz - (wrt + V * wrx) + drd
-    rails = (wr, wrt, vr, vrt, dr)
-    return yrel, yreld, Dzs, Dzsd, x[ib + 2] - ri, x[nbq + ib + 2] - V * dri, wheel, rails
-
-
-@njit(cache=True, inline="always")
 def _contacts(x, V, s, model, work, Qs, shapes, rec, record):
     """The contacts of every wheel: forces on the rigid wheelsets (``work``), their spin, their modes and the
     rail modes (``Qs``), recorded with ``record``, and the wheelsets' gyroscopic moments; returns the status.
@@ -309,6 +275,8 @@ def _contacts(x, V, s, model, work, Qs, shapes, rec, record):
     ntv, ntl = flex.rail_v.omega.size, flex.rail_l.omega.size
     nbq = nb * NQ
     lay, rl = flex_state(nb, nw, nm, ntv, ntl), flex_record(nw)
+    trk, oor = model.track.table, flex.oor
+    fac, dfac = _oor_fade(s, model.par[P_S0], V, flex.oor_ramp)
     for k in range(nw):
         b = model.vehicle.wheelsets[k]
         ib = b * NQ
@@ -322,12 +290,19 @@ def _contacts(x, V, s, model, work, Qs, shapes, rec, record):
         betad = x[lay.spin_rate + k]
         yd, zd, phd, ps = x[nbq + ib], x[nbq + ib + 1], x[nbq + ib + 2], x[ib + 4]
         Om = V / r0 + betad
-        psit = x[nbq + ib + 4] + V * work[6 * b]
+        theta = (s - model.par[P_S0]) / r0 + x[lay.spin + k]  # rolling angle
+        y0, yd0, Dz, Dzd, Dp, Dpd, psit = wheelset_on_rails(x, b, s, V, bodies, trk, model.track.ds, work)
         for side in range(2):
             sg_ = 1.0 if side == 0 else -1.0
-            yrel, yreld, Dzs, Dzsd, Dp, Dpd, wheel, rails = _wheel_state(x, k, side, V, s, model, shapes)
-            uy, uz, vx, vy_, vz, pse, cam, camd = wheel
-            wr, wrt, vr, vrt, dr = rails
+            # the wheel's elastic motion at its contact, the rails under it and its out-of-roundness there
+            uy, uz, vx, vy_, vz, pse, cam, camd = _wheel_point(x, lay, nw, nm, k, side, wsh, r0)
+            wr, wrt, wrx = _rail_under_wheel(x, lay.rail_v, lay.rail_v_rates, ntv, side, shapes[0], shapes[1])
+            vr, vrt, vrx = _rail_under_wheel(x, lay.rail_l, lay.rail_l_rates, ntl, side, shapes[2], shapes[3])
+            dr, drd = _radius_deviation(oor, k, side, theta, fac, dfac, Om)
+            yrel = y0 + uy - vr
+            yreld = yd0 + vy_ - (vrt + V * vrx)
+            Dzs = Dz + uz - wr + dr
+            Dzsd = Dzd + vz - (wrt + V * wrx) + drd
             if record:
                 q0 = rl.wheel + (k * 2 + side) * NW_F
                 rec[q0 + W_WR] = wr
@@ -402,8 +377,9 @@ def rhs(t, x, dx, model, scratch, rec, record):
     V = par[P_V0] + par[P_ACC] * t
     s = par[P_S0] + par[P_V0] * t + 0.5 * par[P_ACC] * t * t
     work, elforce, Qs, shapes = _scratch_views(scratch, nb, model.vehicle.elements.shape[0], nw, nm, ntv, ntl)
-    track_frames(s, model.vehicle, model.track, work)
-    suspension_forces(x, V, model.vehicle, work, elforce)
+    v = model.vehicle
+    track_frames(s, bodies, model.track.table, model.track.ds, work)
+    suspension_forces(x, V, bodies, v.elements, v.element_data, v.rotational, v.bump_stops, work, elforce)
     _axlebox_forces(elforce, flex, Qs[1], nm)
     if record:
         for q in range(rec.size):

@@ -16,13 +16,11 @@ from numba import njit
 
 from wpfts.contact.creep import creep_kernel
 from wpfts.dynamics import rk4
-from wpfts.dynamics.bodies import accelerations, lookup, suspension_forces, track_frames
+from wpfts.dynamics.bodies import accelerations, suspension_forces, track_frames, wheelset_on_rails
 from wpfts.dynamics.layout import (
-    B_APPROACH,
     B_IY,
     B_PITCH,
     B_R0,
-    B_X,
     CT_S,
     DERAILED,
     F_A,
@@ -62,37 +60,25 @@ RigidModel = namedtuple("RigidModel", "vehicle track contact law par")
 
 
 @njit(cache=True, inline="always")
-def _on_rails(x, nbq, b, s, V, bodies, trk, trk_ds, work):
-    """Wheelset (body b) relative to the rails at distance s: lateral displacement and rate, height and roll
-    and their rates, and the yaw rate in the track frame."""
-    ib = b * NQ
-    sb = s + bodies[b, B_X]
-    yi, dyi = lookup(trk, trk_ds, sb, 4)
-    zi, dzi = lookup(trk, trk_ds, sb, 5)
-    ri, dri = lookup(trk, trk_ds, sb, 6)
-    yrel = x[ib] - yi
-    yreld = x[nbq + ib] - V * dyi
-    Dz = x[ib + 1] + bodies[b, B_APPROACH] - zi  # wheelset height and roll relative to the rails
-    Dzd = x[nbq + ib + 1] - V * dzi
-    Dp = x[ib + 2] - ri
-    Dpd = x[nbq + ib + 2] - V * dri
-    psit = x[nbq + ib + 4] + V * work[6 * b]
-    return yrel, yreld, Dz, Dzd, Dp, Dpd, psit
-
-
-@njit(cache=True, inline="always")
-def _contacts(x, V, s, vehicle, track, contact, law, par, work, rec, record):
+def _contacts(x, V, s, model, work, rec, record):
     """The wheel–rail contact forces of every wheelset added to its force slots in ``work`` (and recorded),
     with the wheelsets' gyroscopic moments; returns the status (DERAILED when a wheelset leaves the contact
     table). One function for the whole loop: the creep law is called with the law received here."""
-    bodies, ws, ctab, trk = vehicle.bodies, vehicle.wheelsets, contact.table, track.table
+    bodies, ws, floor, trk, ctab = (
+        model.vehicle.bodies,
+        model.vehicle.wheelsets,
+        model.vehicle.floor,
+        model.track.table,
+        model.contact.table,
+    )
+    contact, law, par, trk_ds = model.contact, model.law, model.par, model.track.ds
     nb, nw = bodies.shape[0], ws.shape[0]
     nbq = nb * NQ
-    lay = rigid_record(nb, nw, vehicle.floor.shape[0])
+    lay = rigid_record(nb, nw, floor.shape[0])
     for k in range(nw):
         b = ws[k]
         ib = b * NQ
-        yrel, yreld, Dz, Dzd, Dp, Dpd, psit = _on_rails(x, nbq, b, s, V, bodies, trk, track.ds, work)
+        yrel, yreld, Dz, Dzd, Dp, Dpd, psit = wheelset_on_rails(x, b, s, V, bodies, trk, trk_ds, work)
         if record:
             rec[lay.y_rel + k] = yrel
         if not (abs(yrel) < par[P_YMAX]):
@@ -145,13 +131,12 @@ def _contacts(x, V, s, vehicle, track, contact, law, par, work, rec, record):
 
 
 @njit(cache=True, inline="always")
-def _record_floor(x, dx, V, acc, g, vehicle, work, rec, lay):
+def _record_floor(x, dx, V, acc, g, floor, work, rec, lay):
     """Floor accelerations of the car body (body 0) as an accelerometer on the floor measures them, without
     the static 1 g: longitudinal, lateral and vertical, in the car body's frame (no longitudinal DOF: the
     longitudinal one is the imposed acceleration, the pitch acceleration at the floor's height below the
     centre of gravity and the pitch-tilted gravity)."""
-    floor = vehicle.floor
-    nbq = vehicle.bodies.shape[0] * NQ
+    nbq = lay.qd - lay.q
     kap = work[0]
     pht = work[1]
     ac = V * V * kap
@@ -173,24 +158,24 @@ def rhs(t, x, dx, model, scratch, rec, record):
     code; with ``record`` the output quantities of this state are written into ``rec`` (1-D).
     ``scratch``: the bodies' work array (:func:`wpfts.dynamics.bodies.work_size`)."""
     work = scratch
-    vehicle, track, contact, law, par = model.vehicle, model.track, model.contact, model.law, model.par
-    bodies = vehicle.bodies
+    par, v = model.par, model.vehicle
+    bodies = v.bodies
     nb = bodies.shape[0]
     nbq = nb * NQ
-    nw = vehicle.wheelsets.shape[0]
+    nw = v.wheelsets.shape[0]
     g = par[P_G]
     V = par[P_V0] + par[P_ACC] * t
     s = par[P_S0] + par[P_V0] * t + 0.5 * par[P_ACC] * t * t
     acc = par[P_ACC]
     if V < par[P_VMIN]:
         return TOO_SLOW
-    track_frames(s, vehicle, track, work)
-    suspension_forces(x, V, vehicle, work, work[:0])
-    lay = rigid_record(nb, nw, vehicle.floor.shape[0])
+    track_frames(s, bodies, model.track.table, model.track.ds, work)
+    suspension_forces(x, V, bodies, v.elements, v.element_data, v.rotational, v.bump_stops, work, work[:0])
+    lay = rigid_record(nb, nw, v.floor.shape[0])
     if record:
         for k in range(nw * 4 * NF):
             rec[lay.contact + k] = 0.0
-    st = _contacts(x, V, s, vehicle, track, contact, law, par, work, rec, record)
+    st = _contacts(x, V, s, model, work, rec, record)
     if st != OK:
         return st
     accelerations(x, dx, V, acc, g, bodies, work)
@@ -202,7 +187,7 @@ def rhs(t, x, dx, model, scratch, rec, record):
             rec[lay.q + j] = x[j]
         for j in range(nbq):
             rec[lay.qdd + j] = dx[nbq + j]
-        _record_floor(x, dx, V, acc, g, vehicle, work, rec, lay)
+        _record_floor(x, dx, V, acc, g, v.floor, work, rec, lay)
     return OK
 
 
