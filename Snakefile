@@ -2,7 +2,7 @@
 # Run the paper's case: `make run` (snakemake --cores 2 on config/config.yaml). Config keys: config/README.md.
 import os
 
-from snakemake.utils import min_version, validate
+from snakemake.utils import min_version
 
 min_version("9.0")
 

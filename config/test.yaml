@@ -50,9 +50,9 @@ rd:                           # rigid-flexible model: wheel out-of-roundness gro
   track_f_max_hz: 600.0       # track modes kept (the paper: below 600 Hz)
   wheelset_damping_ratio: 0.01  # modal damping of the wheelset's elastic modes
   contact_damping_kNs_per_m: 0.0  # normal contact damping (the track has its own pads and ballast)
-  wheelset_file: null         # null = resources/wheelset/passenger_wheelset.yaml
-  track_file: null            # null = resources/track/ballasted_track.yaml
-  oor_file: null              # initial OOR, CSV theta_deg,right_mm,left_mm; null = resources/oor/initial_oor.csv
+  wheelset_file: null         # null = src/wpfts/resources/wheelset/passenger_wheelset.yaml
+  track_file: null            # null = src/wpfts/resources/track/ballasted_track.yaml
+  oor_file: null              # initial OOR, CSV theta_deg,right_mm,left_mm; null = src/wpfts/resources/oor/initial_oor.csv
   bins: 720                   # angular bins around the wheel
   margin_m: 6.0               # distance of the vehicle from the ends of the modelled rails
 

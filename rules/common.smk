@@ -9,6 +9,8 @@ import yaml
 
 from snakemake.exceptions import WorkflowError
 
+from wpfts.config import complete as complete_config
+from wpfts.config import replace_whole as replace_whole_config
 from wpfts.errors import InputError
 from wpfts.geometry.layout import track_params
 from wpfts.inputs import check_run, check_samples
@@ -21,23 +23,27 @@ from wpfts.profiles.formats import READERS
 from wpfts.vehicle.parameters import DEFAULT_FILE as VEHICLE_FILE
 
 
-def replace_whole(config, section, key):
-    """config[section][key] as the last --configfile that sets it has it, not merged over config.yaml's:
-    Snakemake merges mappings key by key, which would keep every inherited entry (config/README.md).
-    """
-    for path in reversed(list(workflow.overwrite_configfiles)):
+def replace_whole(config):
+    """The mappings wpfts.config replaces whole (weights.cases) as the last --configfile that sets them has
+    them, not merged over config.yaml's: Snakemake merges mappings key by key, which would keep every
+    inherited entry (config/README.md)."""
+    for path in workflow.overwrite_configfiles:
         try:
             own = yaml.safe_load(Path(path).read_text()) or {}
         except (OSError, yaml.YAMLError) as e:
             raise WorkflowError(f"--configfile '{path}': cannot be read ({e})")
-        if isinstance(own.get(section), dict) and key in own[section]:
-            config[section][key] = own[section][key]
-            return
+        if isinstance(own, dict):
+            replace_whole_config(config, own)
 
 
 # a small config names its own weight cases and drops the paper's seven
-replace_whole(config, "weights", "cases")
-validate(config, "../config/schema.yaml")
+replace_whole(config)
+try:
+    complete_config(
+        config, "the workflow's configuration (config/config.yaml and any --configfile)"
+    )
+except InputError as e:
+    raise WorkflowError(str(e))
 
 RUN = config["run"]["name"]
 RES = f"results/{RUN}"
@@ -82,7 +88,7 @@ def rail_files(*specs):
 
 
 # The data files the jobs read, as inputs of the rules that read them: an in-place edit re-runs exactly
-# what depends on it (a file named in config, or the project's default in resources/).
+# what depends on it (a file named in config, or the default in src/wpfts/resources/).
 DATA = {
     "vehicle": config["vehicle"]["parameters"] or str(VEHICLE_FILE),
     "rail": rail_files(config["rail"]["profile"]),

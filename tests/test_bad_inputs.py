@@ -18,7 +18,7 @@ pytestmark = pytest.mark.pipeline
 
 REPO = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
-RES = REPO / "resources"
+RES = REPO / "src" / "wpfts" / "resources"
 
 
 def _tree(root: Path) -> dict:
@@ -137,7 +137,7 @@ CASES = {
         lambda wd: {
             "track.curves": [{"radius_m": -500, "transition_m": 100, "circular_m": 200, "superelevation_mm": 120}]
         },
-        r"radius_m'\]:\s+\{'type': 'number'",
+        r"track\.curves\.0\.radius_m: -500 is less than",
     ),
     "track_cant_step": (
         lambda wd: {

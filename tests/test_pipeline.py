@@ -170,6 +170,10 @@ def test_run_outputs(test_run):
     cfg_copy = (res / "config.yaml").read_text()
     assert f"wpfts {__version__}, commit " in html and "<a href='config.yaml'>" in html
     assert yaml.safe_load(cfg_copy)["run"]["name"] == "test"
+    # one configuration path: the CLI's wpfts.config.load of the same file gives what the workflow saw
+    from wpfts.config import load
+
+    assert yaml.safe_load(cfg_copy) == load(cfg)
     import hashlib
 
     assert hashlib.sha256(cfg_copy.encode()).hexdigest() in html

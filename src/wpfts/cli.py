@@ -12,8 +12,8 @@ import re
 import sys
 
 from wpfts import __version__
+from wpfts.config import load as load_config
 from wpfts.errors import InputError
-from wpfts.files import read_yaml
 
 
 class Progress:
@@ -279,10 +279,12 @@ def _cmd_recommend(args) -> int:
     if args.weights:
         case, label = parse_weight_list(args.weights), args.weights
     else:
-        cfg = read_yaml(args.config, "--config")
-        cases = cfg.get("weights", {}).get("cases", {})
+        cases = load_config(args.config)["weights"]["cases"]
         if args.case not in cases:
-            raise InputError(f"--case '{args.case}': not in {args.config} (cases: {', '.join(cases) or 'none'})")
+            raise InputError(
+                f"--case '{args.case}': not in {args.config or 'the default configuration'} "
+                f"(cases: {', '.join(cases) or 'none'})"
+            )
         case, label = cases[args.case], args.case
     b = [float(v) for v in args.bounds.split(",")]
     if len(b) != 4:
@@ -291,9 +293,7 @@ def _cmd_recommend(args) -> int:
         raise InputError(
             f"--bounds '{args.bounds}': each lower bound must be below its upper bound (a1_lo < a1_hi, a2_lo < a2_hi)"
         )
-    limits = None
-    if Path(args.config).is_file():  # the EN 15313 limits of the config bound the recommendations
-        limits = read_yaml(args.config, "--config").get("profiles", {}).get("en15313_limits")
+    limits = load_config(args.config)["profiles"]["en15313_limits"]  # they bound the recommendations
     res = recommend_profiles(table, case, {"alpha1": b[:2], "alpha2": b[2:]}, args.seed, limits)
     if args.json:
         print(json.dumps({"case": label, **{k: v for k, v in res.items() if not k.startswith("_")}}))
@@ -321,16 +321,14 @@ def _configured_inputs(args):
     from wpfts.track.irregularities import configured_irregularities
     from wpfts.track.layout import design_layout
 
-    cfg = read_yaml(args.config, "--config")
+    cfg = load_config(args.config)
     if getattr(args, "length_km", None) is not None and not args.length_km > 0:
         raise InputError(f"--length-km {args.length_km}: must be > 0")
-    wheel = wheel_profile(args.wheel, cfg.get("baseline", {}).get("step_mm", 0.1) * 1e-3)
+    wheel = wheel_profile(args.wheel, cfg["baseline"]["step_mm"] * 1e-3)
     tc = cfg["track"]
-    layout = design_layout(tc["curves"], tc["straight_m"], tc.get("transitions", "shared"), tc.get("directions"))
-    irr, _ = configured_irregularities(
-        tc.get("irregularities", {}), layout.length, cfg.get("seeds", {}).get("irregularities", 0)
-    )
-    vehicle = dict(cfg.get("vehicle", {}))
+    layout = design_layout(tc["curves"], tc["straight_m"], tc["transitions"], tc["directions"])
+    irr, _ = configured_irregularities(tc["irregularities"], layout.length, cfg["seeds"]["irregularities"])
+    vehicle = dict(cfg["vehicle"])
     if getattr(args, "length_km", None) is not None:
         vehicle["length_km"] = args.length_km
     cfg["track_params"] = {**track_params(cfg), "rail": args.rail}
@@ -342,9 +340,7 @@ def _configured_run(args):
     from wpfts.vehicle.run import prepare_track_run
 
     cfg, wheel, irr, vehicle = _configured_inputs(args)
-    sim = prepare_track_run(
-        wheel, cfg["track_params"], cfg["track"], irr, cfg.get("contact", {}), vehicle, cfg.get("geometry")
-    )
+    sim = prepare_track_run(wheel, cfg["track_params"], cfg["track"], irr, cfg["contact"], vehicle, cfg["geometry"])
     return cfg, wheel, sim
 
 
@@ -414,21 +410,21 @@ def _cmd_evaluate(args) -> int:
             run,
             sim.model.wheel_load,
             name=f"{wheel.name} run",
-            include_spin=cfg.get("objectives", {}).get("wear_include_spin", False),
+            include_spin=cfg["objectives"]["wear_include_spin"],
         )
         obj.update({k: tr[k] for k in ("wt", "wf", "fsu", "Q", "H", "fde", "eta", "Nmv")})
         extra["safety_ok"] = tr["safety_ok"]
-        g = cfg.get("geometry", {})
+        g = cfg["geometry"]
         table = track_geometry(wheel, **cfg["track_params"]).table(
-            y=lateral_grid(g.get("range_mm", 15.0), g.get("step_mm", 0.05)), roll=g.get("roll", True)
+            y=lateral_grid(g["range_mm"], g["step_mm"]), roll=g["roll"]
         )
-        c = cfg.get("cci", {})
+        c = cfg["cci"]
         yc = table["s_right"] * 1e3
         centres, dens, _ = displacement_distribution(run)
-        obj["CCI"] = mbs_cci(table.y * 1e3, yc, centres, dens, c.get("window_mm", 0.1))["CCI"]
-        extra["CCI_gauss"] = gaussian_cci(table.y * 1e3, yc, c.get("sigma_mm", 2.5), c.get("window_mm", 0.1))
+        obj["CCI"] = mbs_cci(table.y * 1e3, yc, centres, dens, c["window_mm"])["CCI"]
+        extra["CCI_gauss"] = gaussian_cci(table.y * 1e3, yc, c["sigma_mm"], c["window_mm"])
         progress(f"track objectives and CCI done (CCI {obj['CCI']:.3f})")
-    cs = CriticalSpeedSettings.from_config(cfg.get("critical_speed", {}))
+    cs = CriticalSpeedSettings.from_config(cfg["critical_speed"])
     progress(f"critical speed: decelerating run from {cs.v0_kmh:g} km/h")
     vrow, _, _ = stability_row(sim.model, sim.wrt, cs, sim.settings, check=args.check_vcr)
     obj["vcr"] = None if vrow["vcr"] != vrow["vcr"] else vrow["vcr"]
@@ -440,10 +436,10 @@ def _cmd_evaluate(args) -> int:
         prepare_rd_run(
             wheel,
             cfg["track_params"],
-            cfg.get("contact", {}),
-            cfg.get("vehicle", {}),
-            cfg.get("geometry"),
-            cfg.get("rd", {}),
+            cfg["contact"],
+            cfg["vehicle"],
+            cfg["geometry"],
+            cfg["rd"],
         )
     )
     obj["RD"] = None if rd["RD"] != rd["RD"] else rd["RD"]
@@ -481,7 +477,7 @@ def _cmd_wear(args) -> int:
     if out.exists() and not out.is_dir():
         raise InputError(f"--out '{out}': exists and is not a directory")
     cfg, wheel, irr, vehicle = _configured_inputs(args)
-    wear = dict(cfg.get("wear") or {})
+    wear = dict(cfg["wear"])
     if args.km is not None:
         wear["total_km"] = args.km
         wear["save_km"] = [k for k in (wear.get("save_km") or []) if k <= args.km] or [args.km]
@@ -493,12 +489,12 @@ def _cmd_wear(args) -> int:
         track_params=cfg["track_params"],
         track_cfg=cfg["track"],
         irregularities=irr,
-        contact=cfg.get("contact", {}),
+        contact=cfg["contact"],
         vehicle=vehicle,
-        geometry=cfg.get("geometry"),
-        cci=cfg.get("cci"),
+        geometry=cfg["geometry"],
+        cci=cfg["cci"],
         wear=wear,
-        limits=cfg.get("profiles", {}).get("en15313_limits", {}),
+        limits=cfg["profiles"]["en15313_limits"],
         log=print,
     )
     rk, why = summary["reprofiling_km"], summary["reprofiling_reason"]
@@ -515,7 +511,7 @@ def _run_args(p):
     """--wheel, --rail, --config of the commands that run the vehicle over the configured track."""
     p.add_argument("--wheel", default="S1002", help="wheel profile: name (S1002) or file (.csv, .prw) [S1002]")
     p.add_argument("--rail", default="60E2", help="rail: 60E1, 60E1_railA, 60E2, EN15302_railA or a file [60E2]")
-    p.add_argument("--config", default="config/config.yaml", help="workflow config [config/config.yaml]")
+    p.add_argument("--config", default=None, help="a workflow config, merged over the paper's case [the paper's case]")
 
 
 def _track_args(p):
@@ -626,8 +622,8 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument("--case", help="a named weight case of --config")
     r.add_argument(
         "--config",
-        default="config/config.yaml",
-        help="config with weights.cases and profiles.en15313_limits [config/config.yaml]",
+        default=None,
+        help="a config with weights.cases and profiles.en15313_limits, merged over the paper's case [the paper's case]",
     )
     r.add_argument("--bounds", default="0.95,1.05,0.98,1.02", help="a1_lo,a1_hi,a2_lo,a2_hi [paper's passenger case]")
     r.add_argument("--seed", type=int, default=12299, help="PSO seed [12299]")
@@ -667,7 +663,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     e.add_argument("--wheel", required=True, help="wheel profile: name (S1002) or file (.csv, .prw)")
     e.add_argument("--rail", default="60E2", help="rail: 60E1, 60E1_railA, 60E2, EN15302_railA or a file [60E2]")
-    e.add_argument("--config", default="config/config.yaml", help="workflow config [config/config.yaml]")
+    e.add_argument("--config", default=None, help="a workflow config, merged over the paper's case [the paper's case]")
     e.add_argument("--out", required=True, help="output JSON")
     e.add_argument(
         "--check-vcr",

@@ -35,8 +35,8 @@ def read_yaml(path: str | os.PathLike, what: str) -> dict:
     return raw
 
 
-#: shipped inputs (profiles, vehicle and wheelset data), found relative to the repository (editable install)
-RESOURCES = Path(__file__).resolve().parents[2] / "resources"
+#: shipped inputs (the default configuration and its schema, vehicle, track, wheelset and OOR data): package data
+RESOURCES = Path(__file__).resolve().parent / "resources"
 
 #: h5py file locking: lock where the file system supports it, carry on where it does not (NFS, Lustre);
 #: the environment variable HDF5_USE_FILE_LOCKING, if set, overrides it. One writer per file and writes to a

@@ -64,7 +64,7 @@ def read_oor(path: str | Path | None = None) -> OOR:
 
 def harmonic_oor(orders, amplitudes_mm, seed: int, n: int = 360) -> np.ndarray:
     """(n, 3) rows θ (deg), right, left (mm): Σ A_k cos(k θ + φ_k) with independent uniform random phases
-    per wheel from ``seed`` — the generator of ``resources/oor/initial_oor.csv``."""
+    per wheel from ``seed`` — the generator of ``src/wpfts/resources/oor/initial_oor.csv``."""
     orders = np.asarray(orders, int)
     amp = np.asarray(amplitudes_mm, float)
     if orders.shape != amp.shape or np.any(orders < 1):

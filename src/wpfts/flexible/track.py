@@ -64,7 +64,7 @@ class TrackParameters:
 
 
 def load_track(path: str | Path | None = None) -> TrackParameters:
-    """Track parameters of a data file (default ``resources/track/ballasted_track.yaml``); every value is
+    """Track parameters of a data file (default ``src/wpfts/resources/track/ballasted_track.yaml``); every value is
     ``[value, status, source]`` or a bare number."""
     path = Path(path) if path else DEFAULT_FILE
 

@@ -151,7 +151,7 @@ def assemble(sections, lumped, E=2.1e11, nu=0.3, rho=7850.0, element_length=0.02
 
 
 def load_wheelset(path: str | Path = DEFAULT_FILE, element_length: float = 0.02) -> WheelsetFE:
-    """The wheelset FE model of a data file (``resources/wheelset/passenger_wheelset.yaml``)."""
+    """The wheelset FE model of a data file (``src/wpfts/resources/wheelset/passenger_wheelset.yaml``)."""
     path = Path(path)
     try:
         raw = read_yaml(path, "wheelset file")

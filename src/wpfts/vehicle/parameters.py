@@ -1,6 +1,6 @@
 """Vehicle parameters from a data file in which every value carries its status and source.
 
-File format (``resources/vehicle/manchester_vehicle1.yaml``): groups of ``name: [value, status, source]``;
+File format (``src/wpfts/resources/vehicle/manchester_vehicle1.yaml``): groups of ``name: [value, status, source]``;
 status V2 (two public sources agree), V (one source: single-source values are flagged), M (unverified).
 Loading checks that every required value is present, numeric and physically meaningful, and names the
 missing or bad key; :func:`derived_quantities` gives the static and uncoupled quantities used as checks

@@ -3,7 +3,7 @@
 # typical solid-axle passenger wheelset (journals, wheel seats, body), with rigid wheels, two brake discs
 # and the axleboxes lumped at the journals. The masses and inertias were chosen so that the whole
 # wheelset matches the vehicle's wheelset (1813 kg; roll/yaw 1120 kg m², spin 112 kg m²,
-# resources/vehicle/manchester_vehicle1.yaml) within 2 %: tests/test_flexible.py checks it.
+# src/wpfts/resources/vehicle/manchester_vehicle1.yaml) within 2 %: tests/test_flexible.py checks it.
 material: {E: 2.1e11, nu: 0.3, rho: 7850.0}
 axle:                      # sections along the axle axis x (m): [x_start, x_end, outer diameter]
   - [-1.090, -0.900, 0.130]   # journal

@@ -1,0 +1,82 @@
+"""One path from configuration files to the configuration every part of the project reads.
+
+The paper's case (``DEFAULT_FILE``, shipped in the package; ``config/config.yaml`` in the repository is
+the same file) is the base. A user's file is merged over it key by key, as Snakemake merges a
+``--configfile``, except for the mappings in ``REPLACED_WHOLE`` (a user's ``weights.cases`` replaces the
+paper's seven cases instead of adding to them). The result is validated against the schema
+(``SCHEMA_FILE``) and every default the schema gives is filled in. The workflow (``Snakefile``, through
+:func:`complete` on the configuration Snakemake has merged) and every CLI command (through :func:`load`)
+read it this way, so the defaults live in one place: the schema.
+"""
+
+from __future__ import annotations
+
+import copy
+import os
+
+from wpfts.errors import InputError
+from wpfts.files import RESOURCES, read_yaml
+
+DEFAULT_FILE = RESOURCES / "config" / "config.yaml"
+SCHEMA_FILE = RESOURCES / "config" / "schema.yaml"
+#: (section, key) mappings that a user's file replaces whole instead of merging into
+REPLACED_WHOLE = (("weights", "cases"),)
+
+
+def merge(base: dict, over: dict) -> dict:
+    """``over`` merged into a copy of ``base`` key by key (nested mappings merged, everything else replaced)."""
+    out = copy.deepcopy(base)
+    for k, v in over.items():
+        if isinstance(v, dict) and isinstance(out.get(k), dict):
+            out[k] = merge(out[k], v)
+        else:
+            out[k] = copy.deepcopy(v)
+    return out
+
+
+def replace_whole(cfg: dict, user: dict) -> dict:
+    """Set the REPLACED_WHOLE mappings of ``cfg`` to the user's own where the user's file gives them."""
+    for section, key in REPLACED_WHOLE:
+        if isinstance(user.get(section), dict) and key in user[section]:
+            cfg[section][key] = copy.deepcopy(user[section][key])
+    return cfg
+
+
+def _validator():
+    """A jsonschema validator of the schema that fills in the defaults of absent properties."""
+    import jsonschema
+
+    base = jsonschema.Draft202012Validator
+
+    def properties(validator, props, instance, schema):
+        if isinstance(instance, dict):
+            for name, sub in props.items():
+                if isinstance(sub, dict) and "default" in sub and name not in instance:
+                    instance[name] = copy.deepcopy(sub["default"])
+        yield from base.VALIDATORS["properties"](validator, props, instance, schema)
+
+    filling = jsonschema.validators.extend(base, {"properties": properties})
+    return filling(read_yaml(SCHEMA_FILE, "configuration schema"))
+
+
+def complete(cfg: dict, source: str = "configuration") -> dict:
+    """Validate ``cfg`` against the schema and fill in its defaults (in place); returns it. A violation is
+    an :class:`InputError` naming the key and ``source``."""
+    errors = sorted(_validator().iter_errors(cfg), key=lambda e: list(e.absolute_path))
+    if errors:
+        e = errors[0]
+        where = ".".join(str(p) for p in e.absolute_path) or "(top level)"
+        raise InputError(f"{source}: {where}: {e.message}")
+    return cfg
+
+
+def load(path: str | os.PathLike | None = None) -> dict:
+    """The configuration of ``path`` merged over the paper's case, validated, with every default filled;
+    ``None``: the paper's case itself."""
+    cfg = read_yaml(DEFAULT_FILE, "default configuration")
+    source = str(DEFAULT_FILE)
+    if path is not None:
+        user = read_yaml(path, "--config")
+        cfg = replace_whole(merge(cfg, user), user)
+        source = str(path)
+    return complete(cfg, source)
