@@ -27,8 +27,9 @@ def register(model_class, rhs) -> None:
 
 
 def model_rhs(t, x, dx, model, scratch, rec, record):
-    """The registered right-hand side of ``model``'s type (compiled code only)."""
-    raise NotImplementedError("model_rhs is resolved at compile time inside the compiled driver")
+    """The registered right-hand side of ``model``'s type: the name the compiled driver calls; numba resolves it
+    by the model's type when the driver compiles (:func:`_model_rhs`). Called from Python, it refuses."""
+    raise TypeError("model_rhs is called inside the compiled driver only; call the model's own rhs from Python")
 
 
 @overload(model_rhs)
