@@ -6,6 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from wpfts.assess.track_run import UNITS as TRACK_UNITS
 from wpfts.errors import InputError
 
 #: the objective columns in the paper's order (Eq. 22); those not computed yet are left out of the table
@@ -14,15 +15,9 @@ OBJECTIVE_ORDER = ("wt", "wf", "fsu", "Q", "H", "fde", "eta", "vcr", "Nmv", "CCI
 UNITS = {
     "alpha1": "1",
     "alpha2": "1",
-    "wt": "J",
-    "wf": "J",
-    "fsu": "m",
-    "Q": "N",
-    "H": "N",
-    "fde": "1",
-    "eta": "1",
+    **{k: TRACK_UNITS[k] for k in ("wt", "wf", "fsu", "Q", "H", "fde", "eta")},
     "vcr": "km/h",
-    "Nmv": "1",
+    "Nmv": TRACK_UNITS["Nmv"],
     "CCI": "1/mm",
     "RD": "nm",
     "CCI_gauss": "1/mm",
@@ -30,11 +25,7 @@ UNITS = {
     "Sh_mm": "mm",
     "Sd_mm": "mm",
     "qR_mm": "mm",
-    "wt_spin": "J",
-    "wf_spin": "J",
-    "Nmv_bogie1": "1",
-    "Nmv_centre": "1",
-    "Nmv_bogie2": "1",
+    **{k: TRACK_UNITS[k] for k in ("wt_spin", "wf_spin", "Nmv_bogie1", "Nmv_centre", "Nmv_bogie2")},
 }
 
 
