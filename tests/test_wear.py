@@ -266,6 +266,19 @@ def test_cli_wear(tmp_path, repo):
         assert len(doc[k]) == doc["steps"] + 1
     assert doc["km"][-1] == pytest.approx(1500.0) and doc["reprofiling_km"] is None and doc["wall_time_s"] > 0
     assert (out / "worn.csv").exists() and (out / "worn.prw").exists() and (out / "evolution.parquet").exists()
+    # run again to a longer mileage, it goes on from the checkpoint: the 1500 km already done are kept
+    more = subprocess.run(
+        [sys.executable, "-m", "wpfts.cli", "wear", "--config", str(repo / "config" / "test.yaml"), "--km", "2500"]
+        + ["--out", str(out)],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+    )
+    assert more.returncode == 0, more.stderr
+    assert f"going on from {out / 'checkpoint.npz'} at 1500 km (step {doc['steps']})" in more.stdout
+    longer = json.loads((out / "summary.json").read_text())
+    assert longer["km"][-1] == pytest.approx(2500.0) and longer["km"][: len(doc["km"])] == doc["km"]
+    assert longer["max_depth_mm"][: len(doc["km"])] == doc["max_depth_mm"]
     bad = subprocess.run(
         [sys.executable, "-m", "wpfts.cli", "wear", "--threshold", "0", "--out", str(out)],
         capture_output=True,
@@ -273,3 +286,66 @@ def test_cli_wear(tmp_path, repo):
         cwd=tmp_path,
     )
     assert bad.returncode != 0 and "--threshold 0.0: must be > 0" in bad.stderr
+
+
+def _same_rows(a, b):
+    """Rows equal bit for bit but for the wall times (NaN equal to NaN)."""
+    drop = ["wall_time_s"]
+    pd.testing.assert_frame_equal(
+        pd.DataFrame(a).drop(columns=drop, errors="ignore"),
+        pd.DataFrame(b).drop(columns=drop, errors="ignore"),
+        check_exact=True,
+    )
+
+
+def test_a_stopped_loop_goes_on_from_its_checkpoint_bit_for_bit(short_track, tmp_path):
+    """A loop killed after its first step, resumed from the checkpoint, then taken from 1500 km on to
+    3000 km, ends exactly where one loop over 3000 km does: rows, depth, worn and saved profiles."""
+    from wpfts.wear.checkpoint import fingerprint, load_checkpoint, save_checkpoint
+
+    cfg, simulate = short_track
+    wheel = wheel_profile("S1002", 1e-4)
+    full = WearSettings(total_km=3000.0, threshold_mm=0.1, save_km=(1500.0, 3000.0))
+    half = WearSettings(total_km=1500.0, threshold_mm=0.1, save_km=(1500.0,))
+    key = fingerprint(wheel, full, track=cfg["track"])
+    assert key == fingerprint(wheel, half, track=cfg["track"])  # the mileage is not part of it
+    path = tmp_path / "checkpoint.npz"
+    quiet = {"r0": 0.46, "mu": 0.3, "log": lambda m: None}
+    ref = wear_evolution(wheel, simulate, _measure, full, **quiet)
+
+    class Killed(Exception):
+        pass
+
+    def kill_after_first(h):
+        save_checkpoint(path, h, key, half)
+        raise Killed
+
+    with pytest.raises(Killed):
+        wear_evolution(wheel, simulate, _measure, half, on_step=kill_after_first, **quiet)
+    for settings in (half, full):
+        resume, why = load_checkpoint(path, key, settings)
+        assert resume is not None, why
+        h = wear_evolution(
+            wheel,
+            simulate,
+            _measure,
+            settings,
+            resume=resume,
+            on_step=lambda h: save_checkpoint(path, h, key, settings),
+            **quiet,
+        )
+        save_checkpoint(path, h, key, settings)
+    assert h.status == "ok" and h.step == ref.step >= 3 and h.km == ref.km
+    _same_rows(h.rows, ref.rows)
+    assert np.array_equal(h.depth, ref.depth) and np.array_equal(h.final.z, ref.final.z)
+    assert sorted(h.saved) == sorted(ref.saved) == [1500, 3000]
+    assert all(np.array_equal(h.saved[k].z, ref.saved[k].z) for k in ref.saved)
+    # what cannot go on: another wheel or configuration, other stops before the checkpoint, a shorter mileage
+    other = WearSettings(total_km=3000.0, threshold_mm=0.1, save_km=(1000.0, 3000.0))
+    for k, s, said in (
+        (fingerprint(wheel, full, track=None), full, "another wheel, configuration"),
+        (key, other, "stopped its steps at [1500.0, 3000.0] km, this loop would at [1000.0, 3000.0] km"),
+        (key, half, "beyond wear.total_km = 1500"),
+    ):
+        resume, why = load_checkpoint(path, k, s)
+        assert resume is None and said in why

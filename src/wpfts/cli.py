@@ -494,6 +494,7 @@ def _cmd_wear(args) -> int:
         wear=wear,
         limits=cfg["profiles"]["en15313_limits"],
         log=print,
+        fresh=args.fresh,
     )
     rk, why = summary["reprofiling_km"], summary["reprofiling_reason"]
     when = f"at {rk:.0f} km ({why})" if rk is not None else why
@@ -644,13 +645,16 @@ def build_parser() -> argparse.ArgumentParser:
         help="long-term wear of one wheel profile over the configured track (150 000 km)",
         description="Wear the wheel profile W step by step on rail R over the virtual track of --config "
         "(section wear: Archard with Jendel's map, 0.1 mm update threshold): writes "
-        "DIR/summary.json, DIR/worn.csv and .prw, DIR/evolution.parquet and .csv, DIR/depth.csv.",
+        "DIR/summary.json, DIR/worn.csv and .prw, DIR/evolution.parquet and .csv, DIR/depth.csv and "
+        "DIR/checkpoint.npz. Run again on the same DIR, it goes on from the checkpoint (after an interruption, "
+        "or to a longer --km) when the wheel, configuration and code are the same.",
     )
     _run_args(w)
     w.add_argument("--km", type=float, default=None, help="total mileage, km [wear.total_km of the config]")
     w.add_argument("--threshold", type=float, default=None, help="update threshold, mm [wear.threshold_mm]")
     w.add_argument("--length-km", type=float, default=None, help="run only the first L km of the track per step")
     w.add_argument("--out", required=True, help="output directory")
+    w.add_argument("--fresh", action="store_true", help="start at 0 km even when DIR holds a matching checkpoint")
     w.set_defaults(func=_cmd_wear)
 
     e = sub.add_parser(

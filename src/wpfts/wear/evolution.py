@@ -18,6 +18,7 @@ wheels worn separately would need a wheelset of two different profiles in the ve
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import time
 from dataclasses import dataclass, field
@@ -116,7 +117,7 @@ class WearSettings:
 @dataclass
 class WearHistory:
     """What the loop produced: one row per profile state, the saved profiles by mileage, the cumulative depth
-    (m) on the arc-length grid ``sigma`` of the new profile, and how the loop ended."""
+    (m) on the arc-length grid ``sigma`` of the new profile, the profile reached, and how the loop ended."""
 
     rows: list
     saved: dict
@@ -126,6 +127,9 @@ class WearHistory:
     status: str = "ok"
     reason: str = ""
     wall_time: float = 0.0
+    #: the mileage and step of ``final``
+    km: float = 0.0
+    step: int = 0
 
 
 def _state_row(km, step, profile, measure, run, depth, dsig, extra) -> dict:
@@ -140,10 +144,28 @@ def _state_row(km, step, profile, measure, run, depth, dsig, extra) -> dict:
     return row
 
 
+def _start(wheel: Profile, resume: WearHistory | None) -> WearHistory:
+    """The history a loop starts from: empty at 0 km, or ``resume`` without the row of the state it reached
+    (that state's run is done again: the row of a finished or failed loop is its last)."""
+    if resume is None or resume.step == 0:
+        return WearHistory([], {}, np.zeros(0), np.zeros(0), wheel)
+    rows = [r for r in resume.rows if r["step"] < resume.step]
+    return dataclasses.replace(resume, rows=rows, saved=dict(resume.saved), status="ok", reason="")
+
+
 def wear_evolution(
-    wheel: Profile, simulate, measure, settings: WearSettings, r0: float, mu: float, on_step=None, log=print
+    wheel: Profile,
+    simulate,
+    measure,
+    settings: WearSettings,
+    r0: float,
+    mu: float,
+    on_step=None,
+    log=print,
+    resume: WearHistory | None = None,
 ) -> WearHistory:
-    """Wear ``wheel`` over ``settings.total_km``.
+    """Wear ``wheel`` over ``settings.total_km``, from 0 km or from the history ``resume`` (a checkpoint of
+    the same wheel and settings, :mod:`wpfts.wear.checkpoint`).
 
     ``simulate(profile)`` runs the track on a profile and returns a ``RunResult``; ``measure(profile, run)``
     returns the profile's quantities (Sh_mm, Sd_mm, qR_mm, conicity_3mm, CCI; ``run`` may be None);
@@ -151,9 +173,10 @@ def wear_evolution(
     complete, or a profile that cannot be worn further, ends the loop with its status, keeping the steps done.
     """
     t0 = time.perf_counter()
-    profile, km, step = wheel, 0.0, 0
-    sigma = depth = None
-    hist = WearHistory([], {}, np.zeros(0), np.zeros(0), wheel)
+    hist = _start(wheel, resume)
+    before = hist.wall_time
+    profile, km, step = hist.final, hist.km, hist.step
+    sigma, depth = (hist.sigma, hist.depth) if hist.sigma.size else (None, None)
     targets = sorted(set(settings.save_km) | {settings.total_km})
     while True:
         ts = time.perf_counter()
@@ -215,7 +238,8 @@ def wear_evolution(
         hist.rows[-1]["wall_time_s"] = time.perf_counter() - ts
         if any(abs(km - t) < 1e-6 for t in settings.save_km):
             hist.saved[round(km)] = profile
-        hist.final, hist.sigma, hist.depth = profile, sigma, depth
+        hist.final, hist.sigma, hist.depth, hist.km, hist.step = profile, sigma, depth, km, step
+        hist.wall_time = before + time.perf_counter() - t0
         log(
             f"wear step {step}: {km:.0f} km (+{dkm:.0f} km), max depth {depth.max() * 1e3:.3f} mm, "
             f"{time.perf_counter() - ts:.1f} s"
@@ -227,7 +251,8 @@ def wear_evolution(
         sigma if sigma is not None else np.zeros(0),
         depth if depth is not None else np.zeros(0),
     )
-    hist.wall_time = time.perf_counter() - t0
+    hist.km, hist.step = km, step
+    hist.wall_time = before + time.perf_counter() - t0
     return hist
 
 

@@ -9,11 +9,14 @@ the steps it did):
 * ``summary.json``: the series the CLI promises, the reprofiling mileage, the status, the wall time;
 * ``worn.csv`` / ``worn.prw``: the profile at the end; ``worn_<km>km.csv`` / ``.prw`` at each saved mileage;
 * ``depth.csv``: the cumulative wear depth across the profile (arc length and lateral position of the new
-  profile, mm).
+  profile, mm);
+* ``checkpoint.npz``: the loop's state at full precision; a loop of the same wheel, configuration and code
+  goes on from it (after a kill, or to a longer mileage), :mod:`wpfts.wear.checkpoint`.
 """
 
 from __future__ import annotations
 
+import hashlib
 import json
 from pathlib import Path
 
@@ -32,6 +35,8 @@ from wpfts.profiles.profile import Profile
 from wpfts.tables import write_csv_table, write_parquet
 from wpfts.vehicle.run import prepare_track_run
 from wpfts.vehicle.simulate import polach_set
+from wpfts.wear.checkpoint import NAME as CHECKPOINT
+from wpfts.wear.checkpoint import fingerprint, load_checkpoint, save_checkpoint
 from wpfts.wear.evolution import UNITS, WearHistory, WearSettings, reprofiling, wear_evolution
 from wpfts.wear.update import arc_length
 
@@ -117,11 +122,29 @@ def configured_wear(
     wear: dict,
     limits: dict,
     log=print,
+    fresh: bool = False,
 ) -> dict:
-    """Wear ``wheel`` as configured; writes the files into ``out`` after every step; returns the summary."""
+    """Wear ``wheel`` as configured; writes the files into ``out`` after every step; returns the summary.
+
+    The loop goes on from the checkpoint in ``out`` when it is of the same wheel, configuration and code
+    (:mod:`wpfts.wear.checkpoint`) unless ``fresh``."""
     settings = WearSettings.from_config(wear, contact)
     conicity_limit = wear.get("conicity_limit")
     measure = profile_measures(track_params, geometry, cci)
+    key = fingerprint(
+        wheel,
+        settings,
+        track_params=track_params,
+        track_cfg=track_cfg,
+        irregularities=irregularities,
+        contact=contact,
+        vehicle={k: v for k, v in vehicle.items() if k != "keep_runs"},
+        geometry=geometry,
+        cci=cci,
+        files=_file_hashes(vehicle.get("parameters"), track_params.get("rail")),
+    )
+    resume, why = (None, "a fresh start was asked") if fresh else load_checkpoint(out / CHECKPOINT, key, settings)
+    log(f"wear loop: {why}" if resume else f"wear loop from 0 km: {why}")
 
     def simulate(profile):
         sim = prepare_track_run(profile, track_params, track_cfg, irregularities, contact, vehicle, geometry)
@@ -129,12 +152,32 @@ def configured_wear(
 
     def on_step(h):
         write_history(h, out, summarise(h, limits, conicity_limit, 0.0, wheel.name))
+        save_checkpoint(out / CHECKPOINT, h, key, settings)
 
     ext = contact.get("polach_extension")
     mu = float(polach_set(ext)[2] if ext else contact.get("mu", 0.3))  # the friction the runs use
     hist = wear_evolution(
-        wheel, simulate, measure, settings, r0=track_params.get("r0_mm", 460.0) * 1e-3, mu=mu, on_step=on_step, log=log
+        wheel,
+        simulate,
+        measure,
+        settings,
+        r0=track_params.get("r0_mm", 460.0) * 1e-3,
+        mu=mu,
+        on_step=on_step,
+        log=log,
+        resume=resume,
     )
     summary = summarise(hist, limits, conicity_limit, hist.wall_time, wheel.name)
     write_history(hist, out, summary)
+    if hist.step:
+        save_checkpoint(out / CHECKPOINT, hist, key, settings)
     return summary
+
+
+def _file_hashes(*paths) -> dict:
+    """sha256 of the input files among ``paths`` (names of built-in data are not files)."""
+    return {
+        str(p): hashlib.sha256(Path(p).read_bytes()).hexdigest()
+        for p in paths
+        if isinstance(p, (str, Path)) and Path(p).is_file()
+    }
