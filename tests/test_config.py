@@ -1,6 +1,8 @@
 """One configuration path (wpfts.config): the paper's case with every default, a user's file merged over it
 (weight cases replaced whole), and bad values named with their key and file."""
 
+from pathlib import Path
+
 import pytest
 import yaml
 
@@ -43,3 +45,18 @@ def test_bad_values_are_named(tmp_path, text, message):
     f.write_text(text + "\n")
     with pytest.raises(InputError, match=message):
         load(f)
+
+
+def test_every_cluster_job_has_its_slurm_resources():
+    """A rule missing from the SLURM profile's set-resources gets the 10-minute default and is killed when
+    it runs longer (the wear loop runs for hours): every rule that is not local has its entry."""
+    import re
+
+    root = Path(__file__).resolve().parents[1]
+    text = "\n".join(p.read_text() for p in sorted((root / "rules").glob("*.smk")))
+    blocks = re.split(r"^(?:rule|checkpoint) ", text, flags=re.M)[1:]
+    rules = {b.split(":", 1)[0] for b in blocks if "localrule: True" not in b and not b.startswith("all:")}
+    profile = yaml.safe_load((root / "profiles" / "slurm" / "profile.yaml").read_text())
+    missing = rules - set(profile["set-resources"])
+    assert rules and not missing, f"rules without SLURM resources: {sorted(missing)}"
+    assert profile["set-resources"]["wear"]["runtime"] >= 120

@@ -51,6 +51,11 @@ set-resources:
   verification: {runtime: 5, mem_mb: 1000}
   pareto: {runtime: 10, mem_mb: 1000}
   report: {runtime: 10, mem_mb: 2000}
+  # long-term wear: one job per profile worn, a track run per 0.1 mm step (10-40 s each); 150 000 km took
+  # 170-370 steps in the Case I runs (README). A job your partition's time limit kills is not lost: the
+  # next run's job goes on from the checkpoint of its last step (wear/<pid>/checkpoint.npz)
+  wear: {runtime: 240, mem_mb: 2500}
+  wear_comparison: {runtime: 10, mem_mb: 1500}
 
 # The per-sample jobs are small (seconds): a sample's profile and contact table form one group, and 10 such
 # groups go into one SLURM job, so 80 profiles make 8 submissions instead of 160. Trade-off: if one job of a
