@@ -275,7 +275,7 @@ def test_cli_wear(tmp_path, repo):
         cwd=tmp_path,
     )
     assert more.returncode == 0, more.stderr
-    assert f"going on from {out / 'checkpoint.npz'} at 1500 km (step {doc['steps']})" in more.stdout
+    assert f"going on from {out / 'checkpoint.npz'} at 1500 km (step {doc['steps']})" in more.stderr
     longer = json.loads((out / "summary.json").read_text())
     assert longer["km"][-1] == pytest.approx(2500.0) and longer["km"][: len(doc["km"])] == doc["km"]
     assert longer["max_depth_mm"][: len(doc["km"])] == doc["max_depth_mm"]

@@ -493,7 +493,7 @@ def _cmd_wear(args) -> int:
         cci=cfg["cci"],
         wear=wear,
         limits=cfg["profiles"]["en15313_limits"],
-        log=print,
+        log=Progress(),  # a line per step at once, also when stderr goes to a file (hours of work)
         fresh=args.fresh,
     )
     rk, why = summary["reprofiling_km"], summary["reprofiling_reason"]
