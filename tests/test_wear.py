@@ -349,3 +349,8 @@ def test_a_stopped_loop_goes_on_from_its_checkpoint_bit_for_bit(short_track, tmp
     ):
         resume, why = load_checkpoint(path, k, s)
         assert resume is None and said in why
+    path.write_text("not a checkpoint")
+    assert (
+        load_checkpoint(path, key, full)[0] is None
+        and "not a readable checkpoint" in load_checkpoint(path, key, full)[1]
+    )

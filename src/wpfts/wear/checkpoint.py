@@ -98,7 +98,7 @@ def load_checkpoint(path: str | Path, key: str, settings: WearSettings) -> tuple
             arrays = {k: f[k] for k in f.files if k != "meta"}
     except (OSError, ValueError, KeyError) as e:
         return None, f"{path} is not a readable checkpoint ({e})"
-    if meta["fingerprint"] != key:
+    if not isinstance(meta, dict) or meta.get("fingerprint") != key:  # the same fingerprint: the same code wrote it
         return None, f"{path} is from another wheel, configuration or version of the code"
     km = float(meta["km"])
     if km > settings.total_km + 1e-9:
