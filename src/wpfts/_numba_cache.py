@@ -18,14 +18,14 @@ import sys
 from pathlib import Path
 
 
-def source_hash(root: Path) -> str:
-    """Hash of the package's numba-using source files (paths and contents)."""
+def source_hash(root: Path, marker: bytes | None = b"numba", length: int = 16) -> str:
+    """Hash of the package's source files that hold ``marker`` (None: all of them), paths and contents."""
     h = hashlib.sha256()
     for p in sorted(root.rglob("*.py")):
         data = p.read_bytes()
-        if b"numba" in data:
+        if marker is None or marker in data:
             h.update(p.relative_to(root).as_posix().encode() + b"\0" + data)
-    return h.hexdigest()[:16]
+    return h.hexdigest()[:length]
 
 
 def configure(root: Path, version: str) -> str | None:

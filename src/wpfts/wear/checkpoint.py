@@ -21,6 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
+from wpfts._numba_cache import source_hash
 from wpfts.files import atomic_path
 from wpfts.profiles.profile import Profile
 from wpfts.wear.evolution import WearHistory, WearSettings
@@ -30,12 +31,13 @@ NAME = "checkpoint.npz"
 _EXTENT = ("total_km", "save_km", "max_steps")
 
 
-def _sources_hash() -> str:
-    root = Path(__file__).resolve().parents[1]
-    h = hashlib.sha256()
-    for p in sorted(root.rglob("*.py")):
-        h.update(p.relative_to(root).as_posix().encode() + b"\0" + p.read_bytes())
-    return h.hexdigest()
+def file_hashes(*paths) -> dict:
+    """sha256 of the input files among ``paths`` (names of built-in data are not files)."""
+    return {
+        str(p): hashlib.sha256(Path(p).read_bytes()).hexdigest()
+        for p in paths
+        if isinstance(p, (str, Path)) and Path(p).is_file()
+    }
 
 
 def _jsonable(x):
@@ -54,7 +56,12 @@ def fingerprint(wheel: Profile, settings: WearSettings, **inputs) -> str:
     """The hash of what a loop's steps depend on: sources, ``wheel``, the physical ``settings`` and the
     ``inputs`` of its runs (dicts, arrays and dataclasses such as the irregularities)."""
     physics = {k: v for k, v in dataclasses.asdict(settings).items() if k not in _EXTENT}
-    doc = {"sources": _sources_hash(), "wheel": [wheel.y, wheel.z], "settings": physics, "inputs": inputs}
+    doc = {
+        "sources": source_hash(Path(__file__).resolve().parents[1], marker=None, length=64),
+        "wheel": [wheel.y, wheel.z],
+        "settings": physics,
+        "inputs": inputs,
+    }
     return hashlib.sha256(json.dumps(doc, sort_keys=True, default=_jsonable).encode()).hexdigest()
 
 

@@ -16,7 +16,6 @@ the steps it did):
 
 from __future__ import annotations
 
-import hashlib
 import json
 from pathlib import Path
 
@@ -36,7 +35,7 @@ from wpfts.tables import write_csv_table, write_parquet
 from wpfts.vehicle.run import prepare_track_run
 from wpfts.vehicle.simulate import polach_set
 from wpfts.wear.checkpoint import NAME as CHECKPOINT
-from wpfts.wear.checkpoint import fingerprint, load_checkpoint, save_checkpoint
+from wpfts.wear.checkpoint import file_hashes, fingerprint, load_checkpoint, save_checkpoint
 from wpfts.wear.evolution import UNITS, WearHistory, WearSettings, reprofiling, wear_evolution
 from wpfts.wear.update import arc_length
 
@@ -141,7 +140,7 @@ def configured_wear(
         vehicle={k: v for k, v in vehicle.items() if k != "keep_runs"},
         geometry=geometry,
         cci=cci,
-        files=_file_hashes(vehicle.get("parameters"), track_params.get("rail")),
+        files=file_hashes(vehicle.get("parameters"), track_params.get("rail")),
     )
     resume, why = (None, "a fresh start was asked") if fresh else load_checkpoint(out / CHECKPOINT, key, settings)
     log(f"wear loop: {why}" if resume else f"wear loop from 0 km: {why}")
@@ -172,12 +171,3 @@ def configured_wear(
     if hist.step:
         save_checkpoint(out / CHECKPOINT, hist, key, settings)
     return summary
-
-
-def _file_hashes(*paths) -> dict:
-    """sha256 of the input files among ``paths`` (names of built-in data are not files)."""
-    return {
-        str(p): hashlib.sha256(Path(p).read_bytes()).hexdigest()
-        for p in paths
-        if isinstance(p, (str, Path)) and Path(p).is_file()
-    }
