@@ -51,8 +51,8 @@ set-resources:
   verification: {runtime: 5, mem_mb: 1000}
   pareto: {runtime: 10, mem_mb: 1000}
   report: {runtime: 10, mem_mb: 2000}
-  # long-term wear: one job per profile worn, a track run per 0.1 mm step (10-40 s each); 150 000 km took
-  # 170-370 steps in the Case I runs (README). A job your partition's time limit kills is not lost: the
+  # long-term wear: one job per profile worn, a track run per 0.1 mm step (10-40 s each); the Case I loops
+  # took 229-270 steps for 77 000-129 000 km (README). A job your partition's time limit kills is not lost: the
   # next run's job goes on from the checkpoint of its last step (wear/<pid>/checkpoint.npz)
   wear: {runtime: 240, mem_mb: 2500}
   wear_comparison: {runtime: 10, mem_mb: 1500}

@@ -41,15 +41,14 @@ def file_hashes(*paths) -> dict:
 
 
 def _jsonable(x):
+    """JSON for what ``json`` cannot write: numpy scalars as numbers, arrays by their hash, dataclasses by fields."""
+    if isinstance(x, np.generic):
+        return x.item()
     if isinstance(x, np.ndarray):
         return hashlib.sha256(np.ascontiguousarray(x).tobytes()).hexdigest()
     if dataclasses.is_dataclass(x):
         return {f.name: getattr(x, f.name) for f in dataclasses.fields(x)}
     return str(x)
-
-
-def _scalar(x):
-    return x.item() if isinstance(x, np.generic) else str(x)
 
 
 def fingerprint(wheel: Profile, settings: WearSettings, **inputs) -> str:
@@ -91,7 +90,7 @@ def save_checkpoint(path: str | Path, hist: WearHistory, key: str, settings: Wea
     }
     with atomic_path(path) as tmp:
         with open(tmp, "wb") as f:
-            np.savez(f, meta=np.array(json.dumps(meta, default=_scalar)), **arrays)
+            np.savez(f, meta=np.array(json.dumps(meta, default=_jsonable)), **arrays)
 
 
 def load_checkpoint(path: str | Path, key: str, settings: WearSettings) -> tuple[WearHistory | None, str]:

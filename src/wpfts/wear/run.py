@@ -167,7 +167,5 @@ def configured_wear(
         resume=resume,
     )
     summary = summarise(hist, limits, conicity_limit, hist.wall_time, wheel.name)
-    write_history(hist, out, summary)
-    if hist.step:
-        save_checkpoint(out / CHECKPOINT, hist, key, settings)
+    write_history(hist, out, summary)  # the checkpoint of the last step stands: a resume redoes the final state
     return summary
