@@ -107,10 +107,11 @@ def contact_law(
     )
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def creep_kernel(law, a, b, N, mu, xi, eta, phi, V):
     """(Fx, Fy, Mz) of one contact under ``law`` (:class:`ContactLaw`) with friction coefficient ``mu``; for
-    the compiled loops."""
+    the compiled loops, inlined into them (a call here, and its reference counts of the law's arrays, was 18 %
+    of the rigid right-hand side: BENCHMARKS.md, 2026-12-18)."""
     model, G = law.model, law.G
     if model == 4:
         return table_kernel(a, b, N, mu, G, xi, eta, phi, law.values, law.axes)
@@ -130,7 +131,7 @@ def creep_kernel(law, a, b, N, mu, xi, eta, phi, V):
     kred = 1.0
     if model == 2:
         kred = spiryagin_factor(a, b, N, mu, G, c[0], xi, eta, phi, 0.54, 0.02, 0.64)
-    dummy = np.empty((1, 1))
+    dummy = law.kalker[0]  # cells are not recorded here: any 2-D view will do (no allocation in the loops)
     return fastsim_kernel(
         Patch(a, b, N, mu),
         Creepage(xi, eta, phi),

@@ -57,8 +57,8 @@ def _nu_interp(c0, c25, c50, nu):
 
 @njit(cache=True)
 def kalker_kernel(a, b, nu, table):
-    """(C11, C22, C23, C33) at semi-axes a (rolling direction), b and Poisson's ratio nu."""
-    out = np.empty(4)
+    """(C11, C22, C23, C33) at semi-axes a (rolling direction), b and Poisson's ratio nu (a tuple: no array is
+    allocated, this runs per contact inside the time loops)."""
     if a <= b:
         g = a / b
         pos = (g - 0.1) / 0.1
@@ -71,23 +71,31 @@ def kalker_kernel(a, b, nu, table):
         pos = 18.0
     i = min(int(pos), 17)
     t = pos - i
-    for c in range(4):
-        v0 = table[i, c, 0] * (1 - t) + table[i + 1, c, 0] * t
-        v1 = table[i, c, 1] * (1 - t) + table[i + 1, c, 1] * t
-        v2 = table[i, c, 2] * (1 - t) + table[i + 1, c, 2] * t
-        out[c] = _nu_interp(v0, v1, v2, nu)
+    c11 = _coefficient(table, i, t, 0, nu)
+    c22 = _coefficient(table, i, t, 1, nu)
+    c23 = _coefficient(table, i, t, 2, nu)
+    c33 = _coefficient(table, i, t, 3, nu)
     if g < 0.1:
         if a <= b:  # a << b
-            out[0] = np.pi**2 / (4.0 * (1.0 - nu))
-            out[1] = np.pi**2 / 4.0
-            out[2] = np.pi * np.sqrt(g) / (3.0 * (1.0 - nu)) * (1.0 + nu * (np.log(16.0 / g) - 5.0))
+            c11 = np.pi**2 / (4.0 * (1.0 - nu))
+            c22 = np.pi**2 / 4.0
+            c23 = np.pi * np.sqrt(g) / (3.0 * (1.0 - nu)) * (1.0 + nu * (np.log(16.0 / g) - 5.0))
         else:  # a >> b
             lam = np.log(16.0 / (g * g))
-            out[0] = 2.0 * np.pi / ((lam - 2.0 * nu) * g) * (1.0 + (3.0 - np.log(4.0)) / (lam - 2.0 * nu))
+            c11 = 2.0 * np.pi / ((lam - 2.0 * nu) * g) * (1.0 + (3.0 - np.log(4.0)) / (lam - 2.0 * nu))
             den = (1.0 - nu) * lam + 2.0 * nu
-            out[1] = 2.0 * np.pi / g * (1.0 + (1.0 - nu) * (3.0 - np.log(4.0)) / den) / den
-            out[2] = 2.0 * np.pi / (3.0 * g**1.5 * ((1.0 - nu) * lam - 2.0 + 4.0 * nu))
-    return out
+            c22 = 2.0 * np.pi / g * (1.0 + (1.0 - nu) * (3.0 - np.log(4.0)) / den) / den
+            c23 = 2.0 * np.pi / (3.0 * g**1.5 * ((1.0 - nu) * lam - 2.0 + 4.0 * nu))
+    return c11, c22, c23, c33
+
+
+@njit(cache=True, inline="always")
+def _coefficient(table, i, t, c, nu):
+    """Coefficient c of the table at row i + t, interpolated in ν between its 0, 0.25 and 0.5 columns."""
+    v0 = table[i, c, 0] * (1 - t) + table[i + 1, c, 0] * t
+    v1 = table[i, c, 1] * (1 - t) + table[i + 1, c, 1] * t
+    v2 = table[i, c, 2] * (1 - t) + table[i + 1, c, 2] * t
+    return _nu_interp(v0, v1, v2, nu)
 
 
 def kalker_coefficients(a, b, nu: float = 0.28) -> tuple[float, float, float, float]:

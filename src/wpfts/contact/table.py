@@ -170,7 +170,7 @@ def _lagrange4(s, q):
     return w
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def table_kernel(a, b, N, mu, G, xi, eta, phi, values, par):
     """(Fx, Fy, Mz) of the rail on the wheel from the exact-theory table (see the module)."""
     ab = a * b

@@ -4,10 +4,10 @@ frame, and what is recorded of it. The creep forces themselves are the configure
 (:func:`wpfts.contact.creep.creep_kernel`), called by the model's contact loop.
 Equations: ``docs/model.md`` §15 (forces on the wheel, Y right, Z down; ``sg`` = +1 right wheel, −1 left).
 
-Numba counts a reference for every array handed to an inlined helper; a count that spans a call (the creep
-law) is not optimised away. So the helpers here take no array across a call, and the contact loops call
-the creep law with the law they received as an argument: measured, this keeps the rigid right-hand side
-as fast as a single flat function (BENCHMARKS.md).
+The helpers are inlined into the models' right-hand sides, which the integrator compiles without
+reference counting (:mod:`wpfts.dynamics.rk4`), and so is the creep law
+(:func:`wpfts.contact.creep.creep_kernel`, inlined with its tabulated law): the per-patch work has no
+function call but those into libm (BENCHMARKS.md).
 """
 
 from __future__ import annotations

@@ -7,7 +7,11 @@ cache key holds the callee's identity) or a closure over it: measured with numba
 every process; the dispatch by type is cached.
 
 The scratch is the model's (allocated by the caller, once per integration); the stages are allocated here
-once per call.
+once per call. The right-hand side is compiled without numba's reference counting (``_nrt=False``): it
+allocates nothing, so counting the references of the model's arrays (an atomic add and subtract each time
+an array is taken from a named tuple or handed to a function) buys nothing and cost 13 % of the rigid
+right-hand side (BENCHMARKS.md, 2026-12-18). A right-hand side that allocates does not compile; its arrays
+belong to the caller, which holds them for the whole integration.
 """
 
 from __future__ import annotations
@@ -32,7 +36,7 @@ def model_rhs(t, x, dx, model, scratch, rec, record):
     raise TypeError("model_rhs is called inside the compiled driver only; call the model's own rhs from Python")
 
 
-@overload(model_rhs)
+@overload(model_rhs, jit_options={"_nrt": False})  # allocation-free: no reference counts (module text)
 def _model_rhs(t, x, dx, model, scratch, rec, record):
     impl = _RHS.get(getattr(model, "instance_class", None))
     if impl is None:
