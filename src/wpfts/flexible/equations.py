@@ -230,14 +230,41 @@ def _rail_modes(x, dx, o, w, C, Q):
     them): q̈ = Q − C q̇ − ω² q."""
     n = w.size
     for side in range(2):
+        v = x[o + 2 * n + side * n : o + 3 * n + side * n]  # this rail's mode rates
         for j in range(n):
             iq = o + side * n + j
             iv = iq + 2 * n
-            f = Q[side * n + j] - w[j] * w[j] * x[iq]
-            for m in range(n):
-                f -= C[j, m] * x[o + 2 * n + side * n + m]
             dx[iq] = x[iv]
-            dx[iv] = f
+            dx[iv] = Q[side * n + j] - w[j] * w[j] * x[iq] - _row_dot(C, j, v)
+
+
+@njit(cache=True, inline="always")
+def _row_dot(A, j, v):
+    """Σ_m A[j, m] v[m] in four interleaved partial sums: four independent chains of additions instead of one
+    (the damping matrix is dense: this product is most of the rigid–flexible right-hand side), in a fixed
+    order, so the same bits on every run."""
+    n = v.size
+    s0 = 0.0
+    s1 = 0.0
+    s2 = 0.0
+    s3 = 0.0
+    s4 = 0.0
+    s5 = 0.0
+    s6 = 0.0
+    s7 = 0.0
+    n8 = n - n % 8
+    for m in range(0, n8, 8):
+        s0 += A[j, m] * v[m]
+        s1 += A[j, m + 1] * v[m + 1]
+        s2 += A[j, m + 2] * v[m + 2]
+        s3 += A[j, m + 3] * v[m + 3]
+        s4 += A[j, m + 4] * v[m + 4]
+        s5 += A[j, m + 5] * v[m + 5]
+        s6 += A[j, m + 6] * v[m + 6]
+        s7 += A[j, m + 7] * v[m + 7]
+    for m in range(n8, n):
+        s0 += A[j, m] * v[m]
+    return ((s0 + s1) + (s2 + s3)) + ((s4 + s5) + (s6 + s7))
 
 
 @njit(cache=True, inline="always")
