@@ -260,3 +260,20 @@ def test_mode_basis_is_fixed_by_the_eigenspaces_not_the_solver():
     assert np.max(np.abs(other - ref)) < 1e-9 * np.max(np.abs(ref))
     assert np.allclose(ref.T @ fe.M @ ref, np.eye(w2.size), atol=1e-9)
     assert np.allclose(fe.K @ ref, fe.M @ ref * w2, rtol=0, atol=1e-6 * np.max(np.abs(fe.K @ ref)))
+
+
+def test_rail_damping_product_equals_the_exact_sum():
+    """The rail modes' damping product in interleaved partial sums (``_row_dot``) is the row's dot product to
+    rounding, whatever the length's remainder modulo the eight sums (the model's 188 and 239 modes: 4 and 7)."""
+    import math
+
+    from wpfts.flexible.equations import _row_dot
+
+    rng = np.random.default_rng(7)
+    for n in (1, 7, 8, 9, 188, 239):
+        A = rng.standard_normal((3, n))
+        v = rng.standard_normal(n)
+        for j in range(3):
+            exact = math.fsum(A[j] * v)  # the products are exact in the comparison's precision to 1 ulp each
+            scale = float(np.abs(A[j] * v).sum())
+            assert abs(_row_dot(A, j, v) - exact) <= 1e-15 * n * scale, (n, j)

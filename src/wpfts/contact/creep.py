@@ -110,8 +110,8 @@ def contact_law(
 @njit(cache=True, inline="always")
 def creep_kernel(law, a, b, N, mu, xi, eta, phi, V):
     """(Fx, Fy, Mz) of one contact under ``law`` (:class:`ContactLaw`) with friction coefficient ``mu``; for
-    the compiled loops, inlined into them (a call here, and its reference counts of the law's arrays, was 18 %
-    of the rigid right-hand side: BENCHMARKS.md, 2026-12-18)."""
+    the compiled loops, inlined into them (a call here, with the reference counts of the law's arrays it
+    brought, cost about a sixth of the rigid right-hand side: BENCHMARKS.md, 2026-12-18)."""
     model, G = law.model, law.G
     if model == 4:
         return table_kernel(a, b, N, mu, G, xi, eta, phi, law.values, law.axes)

@@ -240,9 +240,9 @@ def _rail_modes(x, dx, o, w, C, Q):
 
 @njit(cache=True, inline="always")
 def _row_dot(A, j, v):
-    """Σ_m A[j, m] v[m] in four interleaved partial sums: four independent chains of additions instead of one
-    (the damping matrix is dense: this product is most of the rigid–flexible right-hand side), in a fixed
-    order, so the same bits on every run."""
+    """Σ_m A[j, m] v[m] in eight interleaved partial sums: eight independent chains of additions instead of one
+    (the damping matrix is dense: this product was most of the rigid–flexible right-hand side), in a fixed
+    order, so the same bits on every run and machine."""
     n = v.size
     s0 = 0.0
     s1 = 0.0
