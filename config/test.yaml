@@ -120,6 +120,9 @@ weights:
     stability_safety: {fde: 50, vcr: 50}
     stability_safety_shape: {fde: 33, vcr: 33, CCI: 33}
 
+report:
+  profile_figures: all        # per-profile figures: all here (the tests look at samples' figures); default baseline
+
 wear:
   profiles: recommended
   total_km: 1500.0

@@ -124,16 +124,27 @@ def objective_table_for_surrogates(wildcards):
 
 # the vehicle keys a track run depends on: all but which run files are kept
 VEHICLE_RUN = {k: v for k, v in config["vehicle"].items() if k != "keep_runs"}
-# which profiles' run files stay (vehicle.keep_runs): the others are temp() and deleted once processed
 NEVER = "(?!x)x"  # a wildcard constraint no profile id matches
-KEPT_RUNS = {
-    "all": r"baseline|s\d+|rec-[A-Za-z0-9_]+-R\d+",
-    "baseline": r"baseline|rec-[A-Za-z0-9_]+-R\d+",
-    "none": NEVER,
-}[config["vehicle"]["keep_runs"]]
-TEMP_RUNS = {"all": NEVER, "baseline": r"s\d+", "none": r"baseline|s\d+|rec-[A-Za-z0-9_]+-R\d+"}[
-    config["vehicle"]["keep_runs"]
-]
+# the three kinds of profile id; vehicle.keep_runs and report.profile_figures each name a set of kinds
+PID_KINDS = {"baseline": "baseline", "sample": r"s\d+", "recommendation": r"rec-[A-Za-z0-9_]+-R\d+"}
+KIND_SETS = {"all": set(PID_KINDS), "baseline": {"baseline", "recommendation"}, "none": set()}
+KEPT = KIND_SETS[config["vehicle"]["keep_runs"]]  # run files kept; the others are temp()
+# figures drawn (report.profile_figures); the rules' "_nofig" variants serve the others
+FIGURED = KIND_SETS[config["report"]["profile_figures"]]
+
+
+def pid_pattern(kept=None, figured=None):
+    """A wildcard constraint matching the profile ids whose run file is kept (True) or not (False) and whose
+    figures are drawn (True) or not (False); None: either."""
+    kinds = set(PID_KINDS)
+    if kept is not None:
+        kinds &= KEPT if kept else set(PID_KINDS) - KEPT
+    if figured is not None:
+        kinds &= FIGURED if figured else set(PID_KINDS) - FIGURED
+    return "|".join(PID_KINDS[k] for k in sorted(kinds)) or NEVER
+
+
+KEPT_RUNS = pid_pattern(kept=True)
 
 
 def kept_runs(pids):

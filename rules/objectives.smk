@@ -28,6 +28,8 @@ rule track_objectives:
         f"{LOGS}/track_objectives/{{pid}}.log",
     benchmark:
         f"{BENCH}/track_objectives/{{pid}}.tsv"
+    wildcard_constraints:
+        pid=pid_pattern(figured=True),
     # before the next track run: a run file that is not kept (uncompressed, ~190 MB) is read and deleted at once
     priority: 10
     threads: 1
@@ -40,6 +42,16 @@ rule track_objectives:
         rail=f"{config['rail']['profile']} {config['rail']['cant']}",
     script:
         "../scripts/track_objectives.py"
+
+
+# the profiles without figures (report.profile_figures)
+use rule track_objectives as track_objectives_nofig with:
+    output:
+        row=f"{RES}/objectives/track/{{pid}}.parquet",
+        distribution=f"{RES}/objectives/track/{{pid}}_ydist.csv",
+        cci_row=f"{RES}/objectives/cci/{{pid}}.parquet",
+    wildcard_constraints:
+        pid=pid_pattern(figured=False),
 
 
 rule critical_speed:
@@ -59,6 +71,8 @@ rule critical_speed:
         f"{LOGS}/critical_speed/{{pid}}.log",
     benchmark:
         f"{BENCH}/critical_speed/{{pid}}.tsv"
+    wildcard_constraints:
+        pid=pid_pattern(figured=True),
     threads: 1
     resources:
         mem_mb=1000,
@@ -70,6 +84,13 @@ rule critical_speed:
         critical_speed=config["critical_speed"],
     script:
         "../scripts/critical_speed.py"
+
+
+use rule critical_speed as critical_speed_nofig with:
+    output:
+        row=f"{RES}/objectives/stability/{{pid}}.parquet",
+    wildcard_constraints:
+        pid=pid_pattern(figured=False),
 
 
 rule rd:
@@ -93,6 +114,8 @@ rule rd:
         f"{LOGS}/rd/{{pid}}.log",
     benchmark:
         f"{BENCH}/rd/{{pid}}.tsv"
+    wildcard_constraints:
+        pid=pid_pattern(figured=True),
     threads: 1
     resources:
         mem_mb=1500,
@@ -104,6 +127,14 @@ rule rd:
         rd=config["rd"],
     script:
         "../scripts/rd.py"
+
+
+use rule rd as rd_nofig with:
+    output:
+        row=f"{RES}/objectives/rd/{{pid}}.parquet",
+        curves=f"{RES}/objectives/rd/{{pid}}_oor.csv",
+    wildcard_constraints:
+        pid=pid_pattern(figured=False),
 
 
 rule objective_table:

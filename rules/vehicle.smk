@@ -15,7 +15,7 @@ rule track_run:
     benchmark:
         f"{BENCH}/track_run/{{pid}}.tsv"
     wildcard_constraints:
-        pid=KEPT_RUNS,
+        pid=pid_pattern(kept=True, figured=True),
     threads: 1
     resources:
         mem_mb=2000,
@@ -35,4 +35,19 @@ use rule track_run as track_run_temp with:
         run=temp(f"{RES}/runs/{{pid}}.h5"),
         figure=f"{RES}/runs/{{pid}}.png",
     wildcard_constraints:
-        pid=TEMP_RUNS,
+        pid=pid_pattern(kept=False, figured=True),
+
+
+# and for the profiles without figures (report.profile_figures)
+use rule track_run as track_run_nofig with:
+    output:
+        run=f"{RES}/runs/{{pid}}.h5",
+    wildcard_constraints:
+        pid=pid_pattern(kept=True, figured=False),
+
+
+use rule track_run as track_run_temp_nofig with:
+    output:
+        run=temp(f"{RES}/runs/{{pid}}.h5"),
+    wildcard_constraints:
+        pid=pid_pattern(kept=False, figured=False),

@@ -27,6 +27,13 @@ class Stages:
         return ", ".join(f"{k} {v:.2f} s" for k, v in self.times.items())
 
 
+def figure_output(snakemake, name="figure"):
+    """The path of the figure output `name`, or None in a rule's "_nofig" variant (report.profile_figures),
+    which declares no figure. The scripts import their plotting modules only when there is a figure to draw:
+    matplotlib's import is about 0.45 s of a job's start."""
+    return getattr(snakemake.output, name, None)
+
+
 def run(snakemake, main):
     """Call ``main(snakemake)`` with logging to ``snakemake.log[0]``; log and re-raise any error."""
     logging.basicConfig(

@@ -3,12 +3,11 @@ the wheel radial deviation RD (paper Sect. 3.2.3); Parquet row, the OOR curves a
 
 import numpy as np
 import pandas as pd
-from _helpers import run
+from _helpers import figure_output, run
 
 from wpfts.flexible.coupled import SIDES, UNITS
 from wpfts.flexible.run import prepare_rd_run, rd_row
 from wpfts.profiles import read_profile
-from wpfts.report.flexible import plot_rd
 from wpfts.tables import write_csv_table, write_parquet
 
 
@@ -36,7 +35,7 @@ def main(snakemake, log):
             snakemake.output.curves,
             f"{title}: no curves, the rigid–flexible run {row['rd_status']}: {row['rd_reason']}",
         )
-        plot_rd(res, None, snakemake.output.figure, title, reason=f"{row['rd_status']}: {row['rd_reason']}")
+        plot(res, None, snakemake, title, reason=f"{row['rd_status']}: {row['rd_reason']}")
         return
     cols = {"theta_deg": np.degrees(out["wear"]["theta"])}
     for k in range(res.nw):
@@ -49,7 +48,7 @@ def main(snakemake, log):
         f"{title}: initial out-of-roundness (µm) and circumferential wear (nm) after "
         f"{res.settings.revolutions:g} revolutions, per wheel; RD = {row['RD']:.6g} nm",
     )
-    plot_rd(res, out, snakemake.output.figure, title)
+    plot(res, out, snakemake, title)
     log.info(
         "%s: RD %.5g nm (%s), mean wear %.4g nm; run %.1f s wall",
         pid,
@@ -58,6 +57,14 @@ def main(snakemake, log):
         row["wear_mean_nm"],
         row["rd_wall_time"],
     )
+
+
+def plot(res, out, snakemake, title, **kw):
+    """The RD figure, when the rule has one (report.profile_figures)."""
+    if (figure := figure_output(snakemake)) is not None:
+        from wpfts.report.flexible import plot_rd
+
+        plot_rd(res, out, figure, title, **kw)
 
 
 run(snakemake, main)  # noqa: F821

@@ -6,7 +6,7 @@ cost a process start (about 4 s) per profile."""
 
 import numpy as np
 import pandas as pd
-from _helpers import run
+from _helpers import figure_output, run
 
 from wpfts.assess.cci import CCI_UNITS, cci_row
 from wpfts.assess.track_run import (
@@ -19,8 +19,6 @@ from wpfts.assess.track_run import (
     track_row,
 )
 from wpfts.geometry.contact import read_table_h5
-from wpfts.report.cci import plot_cci
-from wpfts.report.vehicle import plot_track_objectives
 from wpfts.tables import write_csv_table, write_parquet
 from wpfts.vehicle.parameters import static_wheel_load
 from wpfts.vehicle.simulate import read_run
@@ -33,18 +31,20 @@ def main(snakemake, log):
     q0 = static_wheel_load(snakemake.params.vehicle_file)
     pre = prepared(r, path) if r.attrs.get("status", "ok") == "ok" else None
     row = {"pid": pid, **track_row(r, q0, include_spin=snakemake.params.include_spin, name=path, pre=pre)}
+    figure = figure_output(snakemake)
+    if figure is not None:
+        from wpfts.report.vehicle import plot_track_objectives
     if row["status"] == "ok":
         centres, dens, n = displacement_distribution(r)
-        plot_track_objectives(
-            run_series(r, path, pre), row, (centres, dens), snakemake.output.figure, f"{r.attrs.get('profile', pid)}"
-        )
+        if figure is not None:
+            series = run_series(r, path, pre)
+            plot_track_objectives(series, row, (centres, dens), figure, f"{r.attrs.get('profile', pid)}")
         log.info("%s: %s", pid, ", ".join(f"{k} = {row[k]:.6g} {UNITS[k]}" for k in OBJECTIVES))
     else:
         # a run that did not complete (derailed, diverged) has no objectives: NaN with the run's reason
         centres, dens, n = np.array([]), np.array([]), 0
-        plot_track_objectives(
-            None, None, None, snakemake.output.figure, f"{pid}: run {row['status']} ({row['reason']})"
-        )
+        if figure is not None:
+            plot_track_objectives(None, None, None, figure, f"{pid}: run {row['status']} ({row['reason']})")
         log.warning("%s: the run ended %s (%s): objectives NaN", pid, row["status"], row["reason"])
     write_parquet(pd.DataFrame([row]), snakemake.output.row, UNITS)
     write_csv_table(
@@ -70,16 +70,19 @@ def contact_concentration(snakemake, pid, log):
     if d is None:  # the track run did not complete: no simulated distribution, no MBS-based CCI
         log.warning("%s: no displacement distribution (the track run did not complete): CCI NaN", pid)
     write_parquet(pd.DataFrame([row]), snakemake.output.cci_row, CCI_UNITS)
-    plot_cci(
-        y,
-        yc,
-        snakemake.output.cci_figure,
-        p["sigma_mm"],
-        title=f"{pid} on {snakemake.params.rail}",
-        cci=row["CCI_gauss"],
-        distribution=d,
-        mbs=mbs,
-    )
+    if (figure := figure_output(snakemake, "cci_figure")) is not None:
+        from wpfts.report.cci import plot_cci
+
+        plot_cci(
+            y,
+            yc,
+            figure,
+            p["sigma_mm"],
+            title=f"{pid} on {snakemake.params.rail}",
+            cci=row["CCI_gauss"],
+            distribution=d,
+            mbs=mbs,
+        )
     log.info(
         "%s: CCI (MBS) = %.5g 1/mm, CCI (Gaussian) = %.5g 1/mm, y_b = %.3g mm",
         pid,

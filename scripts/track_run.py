@@ -1,9 +1,8 @@
 """Rule track_run: one profile's run of the vehicle over the virtual track at the design speed (HDF5)."""
 
-from _helpers import Stages, run
+from _helpers import Stages, figure_output, run
 
 from wpfts.profiles import read_profile
-from wpfts.report.vehicle import plot_track_run
 from wpfts.track.irregularities import read_irregularities_h5
 from wpfts.vehicle.run import prepare_track_run
 from wpfts.vehicle.simulate import write_run
@@ -25,10 +24,13 @@ def main(snakemake, log):
             res,
             snakemake.output.run,
             attrs={"profile": wheel.name, "pid": snakemake.wildcards.pid},
-            compress=snakemake.rule != "track_run_temp",
+            compress=not snakemake.rule.startswith("track_run_temp"),
         )
-    with stage("figure"):
-        plot_track_run(res, snakemake.output.figure, f"{wheel.name} on {p.track['rail']} {p.track['cant']}")
+    if (figure := figure_output(snakemake)) is not None:
+        with stage("figure"):
+            from wpfts.report.vehicle import plot_track_run
+
+            plot_track_run(res, figure, f"{wheel.name} on {p.track['rail']} {p.track['cant']}")
     log.info("stages: %s", stage.summary())
     log.info(
         "%s: %s (%s); %.0f s simulated in %.1f s wall (kernel load %.2f s before it), real-time factor %.1f",

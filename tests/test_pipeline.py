@@ -389,17 +389,28 @@ def test_rail_file_edit_reruns_the_geometry(tmp_path, data_dir):
     assert jobs.get("contact_table") == 11 and "profile" not in jobs and "baseline_profile" not in jobs
 
 
-def test_run_files_not_kept_change_no_objective(test_run, tmp_path):
-    """vehicle.keep_runs none: every run file is temporary and deleted once processed, and the objective
-    table is the same, value for value, as with every run kept (the fixture's); the default keeps the
-    baseline's (and the recommendations') runs only."""
+def test_run_files_and_figures_not_kept_change_no_objective(test_run, tmp_path):
+    """vehicle.keep_runs none with report.profile_figures baseline: every run file is temporary and deleted
+    once processed, no sample has its figures, and the objective table is the same, value for value, as with
+    every run and figure kept (the fixture's); the default keeps the baseline's (and the recommendations')
+    runs and figures only."""
     wd, _ = test_run
-    assert planned(
-        tmp_path, write_config(tmp_path, **{"vehicle.keep_runs": "baseline"}), "results/test/objectives/table.csv"
-    ) == {
-        **planned(tmp_path, write_config(tmp_path), "results/test/objectives/table.csv"),
+    table = "results/test/objectives/table.csv"
+    every = planned(tmp_path, write_config(tmp_path), table)
+    assert planned(tmp_path, write_config(tmp_path, **{"vehicle.keep_runs": "baseline"}), table) == {
+        **every,
         "track_run": 1,
         "track_run_temp": 10,
+    }
+    default = {"vehicle.keep_runs": "baseline", "report.profile_figures": "baseline"}
+    nofig = {"track_run_temp_nofig": 10, "track_objectives_nofig": 10, "critical_speed_nofig": 10, "rd_nofig": 10}
+    assert planned(tmp_path, write_config(tmp_path, **default), table) == {
+        **every,
+        **nofig,
+        "track_run": 1,
+        "track_objectives": 1,
+        "critical_speed": 1,
+        "rd": 1,
     }
     # three of the fixture's samples (its design rows, same sids) and the baseline: a row depends only on its
     # own profile, so the rows must equal the fixture's, at a third of a whole test run's cost. The design is
@@ -409,10 +420,16 @@ def test_run_files_not_kept_change_no_objective(test_run, tmp_path):
     base = changed_config({})
     design = latin_hypercube_design(base["design"]["samples"], base["design"]["bounds"], base["seeds"]["design"])
     design.head(3).to_csv(tmp_path / "three.csv", index=False)
-    cfg = write_config(tmp_path, **{"vehicle.keep_runs": "none", "design.file": str(tmp_path / "three.csv")})
-    smk(tmp_path, "--cores", "2", "results/test/objectives/table.csv", "--configfile", str(cfg))
-    runs = tmp_path / "results" / "test" / "runs"
-    assert not list(runs.glob("*.h5")) and len(list(runs.glob("*.png"))) == 4
+    changes = {
+        "vehicle.keep_runs": "none",
+        "report.profile_figures": "baseline",
+        "design.file": str(tmp_path / "three.csv"),
+    }
+    smk(tmp_path, "--cores", "2", table, "--configfile", str(write_config(tmp_path, **changes)))
+    res = tmp_path / "results" / "test"
+    assert not list((res / "runs").glob("*.h5"))
+    for sub in ("runs", "objectives/track", "objectives/cci", "objectives/stability", "objectives/rd"):
+        assert sorted(f.name for f in (res / sub).glob("*.png")) == ["baseline.png"], sub
     ta, tb = (pd.read_csv(d / "results" / "test" / "objectives" / "table.csv", comment="#") for d in (wd, tmp_path))
     ta = ta[ta.sid.isin(tb.sid)].reset_index(drop=True)
     assert list(tb.sid) == [-1, 0, 1, 2]

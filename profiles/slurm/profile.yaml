@@ -40,9 +40,14 @@ set-resources:
   track: {runtime: 10, mem_mb: 2000}             # 15 km at 0.25 m and the Fig. 3 PSDs
   track_run: {runtime: 15, mem_mb: 2000}         # 15 km at 200 km/h: 10-30 s, 95 MB of output
   track_run_temp: {runtime: 15, mem_mb: 2000}    # the same run, its file deleted once processed (vehicle.keep_runs)
+  track_run_nofig: {runtime: 15, mem_mb: 2000}   # the same runs without the figure (report.profile_figures)
+  track_run_temp_nofig: {runtime: 15, mem_mb: 2000}
   track_objectives: {runtime: 10, mem_mb: 2000}  # reads the run's objective channels (2-4 s), then the CCI
+  track_objectives_nofig: {runtime: 10, mem_mb: 2000}
   critical_speed: {runtime: 15, mem_mb: 1000}    # 5-30 s (400 km/h down to v_cr)
+  critical_speed_nofig: {runtime: 15, mem_mb: 1000}
   rd: {runtime: 10, mem_mb: 1500}                # rigid-flexible run: 5-15 s (track modes, 10 revolutions)
+  rd_nofig: {runtime: 10, mem_mb: 1500}
   objective_table: {runtime: 5, mem_mb: 1000}
   surrogates: {runtime: 10, mem_mb: 1000}        # one RBF fit (batched leave-one-out) per objective and dimension: ~15 s
   recommend: {runtime: 10, mem_mb: 1000}         # the weighted objective's RBF fit and PSO: a few s
@@ -66,6 +71,7 @@ groups:
   profile: sample
   contact_table: sample
   track_objectives: post
+  track_objectives_nofig: post
 group-components:
   sample: 10
   post: 10

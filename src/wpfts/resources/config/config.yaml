@@ -130,6 +130,9 @@ weights:
     stability_safety: {fde: 50, vcr: 50}
     stability_safety_shape: {fde: 33, vcr: 33, CCI: 33}
 
+report:
+  profile_figures: baseline   # per-profile figures (run, objectives, CCI, stability, RD): baseline (and the recommendations) | all
+
 wear:                         # long-term wheel wear (paper Fig. 14): config/README.md, docs/model.md §wear
   profiles: recommended       # recommended (baseline and every recommendation) | all (every sample too) | none
   law: archard                # archard (Jendel's map) | usfd

@@ -272,6 +272,15 @@ properties:
         minItems: 2
         maxItems: 2
         default: [vcr, fde]
+  report:
+    type: object
+    default: {}
+    additionalProperties: false
+    properties:
+      profile_figures:
+        enum: [baseline, all]
+        default: baseline
+        description: which profiles get their per-profile figures (baseline = the baseline and the recommendations)
   wear:
     type: object
     default: {}
