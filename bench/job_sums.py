@@ -17,7 +17,6 @@ from pathlib import Path
 JOB = re.compile(r"job time: ([\d.]+) s process start and imports, ([\d.]+) s the rule's work")
 INTEGRATION = {
     "track_run": re.compile(r"simulated in ([\d.]+) s wall"),
-    "track_run_temp": re.compile(r"simulated in ([\d.]+) s wall"),
     "critical_speed": re.compile(r"; ([\d.]+) s wall$", re.M),
     "rd": re.compile(r"run ([\d.]+) s wall"),
 }

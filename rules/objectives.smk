@@ -1,45 +1,54 @@
 # Module II: every profile's objectives (the track run's, CCI, critical speed, RD) and the table of them all.
 
 
-# the track run's eight objectives and, from its displacement distribution, the CCI (one job: the CCI is
-# milliseconds of work, a job of its own cost a process start per profile)
+TRACK_OBJECTIVES_OUTPUT = dict(
+    row=f"{RES}/objectives/track/{{pid}}.parquet",
+    distribution=f"{RES}/objectives/track/{{pid}}_ydist.csv",
+    cci_row=f"{RES}/objectives/cci/{{pid}}.parquet",
+)
+TRACK_OBJECTIVES_FIGURES = dict(
+    figure=report(
+        f"{RES}/objectives/track/{{pid}}.png",
+        caption="captions/track_objectives.rst",
+        category="Track-run objectives",
+        subcategory="{pid}",
+    ),
+    cci_figure=report(
+        f"{RES}/objectives/cci/{{pid}}.png",
+        caption="captions/cci.rst",
+        category="CCI",
+        subcategory="{pid}",
+    ),
+)
+TRACK_OBJECTIVES_PARAMS = dict(
+    vehicle_file=config["vehicle"]["parameters"],
+    include_spin=config["objectives"]["wear_include_spin"],
+    cci=config["cci"],
+    rail=f"{config['rail']['profile']} {config['rail']['cant']}",
+)
+
+
+# the track run's eight objectives and, from its displacement distribution, the CCI, from a kept run file
+# (one job: the CCI is milliseconds of work, a job of its own cost a process start per profile)
 rule track_objectives:
     input:
         run=f"{RES}/runs/{{pid}}.h5",
         vehicle_file=DATA["vehicle"],
         table=f"{RES}/geometry/{{pid}}.h5",
     output:
-        row=f"{RES}/objectives/track/{{pid}}.parquet",
-        distribution=f"{RES}/objectives/track/{{pid}}_ydist.csv",
-        figure=report(
-            f"{RES}/objectives/track/{{pid}}.png",
-            caption="captions/track_objectives.rst",
-            category="Track-run objectives",
-            subcategory="{pid}",
-        ),
-        cci_row=f"{RES}/objectives/cci/{{pid}}.parquet",
-        cci_figure=report(
-            f"{RES}/objectives/cci/{{pid}}.png",
-            caption="captions/cci.rst",
-            category="CCI",
-            subcategory="{pid}",
-        ),
+        **TRACK_OBJECTIVES_OUTPUT,
+        **TRACK_OBJECTIVES_FIGURES,
     log:
         f"{LOGS}/track_objectives/{{pid}}.log",
     benchmark:
         f"{BENCH}/track_objectives/{{pid}}.tsv"
     wildcard_constraints:
-        pid=pid_pattern(figured=True),
-    # before the next track run: a run file that is not kept (uncompressed, ~190 MB) is read and deleted at once
-    priority: 10
+        pid=pid_pattern(kept=True, figured=True),
     threads: 1
     resources:
         mem_mb=2000,
     params:
-        vehicle_file=config["vehicle"]["parameters"],
-        include_spin=config["objectives"]["wear_include_spin"],
-        cci=config["cci"],
-        rail=f"{config['rail']['profile']} {config['rail']['cant']}",
+        **TRACK_OBJECTIVES_PARAMS,
     script:
         "../scripts/track_objectives.py"
 
@@ -47,11 +56,44 @@ rule track_objectives:
 # the profiles without figures (report.profile_figures)
 use rule track_objectives as track_objectives_nofig with:
     output:
-        row=f"{RES}/objectives/track/{{pid}}.parquet",
-        distribution=f"{RES}/objectives/track/{{pid}}_ydist.csv",
-        cci_row=f"{RES}/objectives/cci/{{pid}}.parquet",
+        **TRACK_OBJECTIVES_OUTPUT,
     wildcard_constraints:
-        pid=pid_pattern(figured=False),
+        pid=pid_pattern(kept=True, figured=False),
+
+
+# the track run and its objectives in one job, for the runs whose files are not kept (vehicle.keep_runs): the
+# same numbers as track_run + track_objectives (the channels at the file's precision; tested), without the run
+# file (190 MB written, read once, deleted) or a second process start per profile. A change of the objectives'
+# config re-runs these runs, as it re-ran the deleted temporary run files before
+rule track_run_objectives:
+    input:
+        **TRACK_RUN_INPUT,
+        table=f"{RES}/geometry/{{pid}}.h5",
+    output:
+        **TRACK_OBJECTIVES_OUTPUT,
+        **TRACK_OBJECTIVES_FIGURES,
+        run_figure=f"{RES}/runs/{{pid}}.png",
+    log:
+        f"{LOGS}/track_run/{{pid}}.log",
+    benchmark:
+        f"{BENCH}/track_run/{{pid}}.tsv"
+    wildcard_constraints:
+        pid=pid_pattern(kept=False, figured=True),
+    threads: 1
+    resources:
+        mem_mb=2000,
+    params:
+        **TRACK_RUN_PARAMS,
+        **TRACK_OBJECTIVES_PARAMS,
+    script:
+        "../scripts/track_run.py"
+
+
+use rule track_run_objectives as track_run_objectives_nofig with:
+    output:
+        **TRACK_OBJECTIVES_OUTPUT,
+    wildcard_constraints:
+        pid=pid_pattern(kept=False, figured=False),
 
 
 rule critical_speed:

@@ -1,6 +1,10 @@
-"""Rule track_run: one profile's run of the vehicle over the virtual track at the design speed (HDF5)."""
+"""Rule track_run: one profile's run of the vehicle over the virtual track at the design speed (HDF5). Rule
+track_run_objectives, for the runs whose files are not kept (vehicle.keep_runs), computes the run's objectives
+in the same job instead (``_track_objectives.py``): the same numbers, without a run file written, read back and
+deleted, or a second process."""
 
 from _helpers import Stages, figure_output, run
+from _track_objectives import REQUIRED, write_track_objectives
 
 from wpfts.profiles import read_profile
 from wpfts.track.irregularities import read_irregularities_h5
@@ -17,20 +21,21 @@ def main(snakemake, log):
         sim = prepare_track_run(wheel, p.track, p.track_cfg, irr, p.contact, p.vehicle, p.geometry)
     with stage("run (kernel load and integration)"):
         res = sim.run(chunk_s=10.0, log=lambda t, s: log.info("t = %.0f s, s = %.0f m", t, s))
-    with stage("run file"):
-        # a run file that is not kept (rule track_run_temp, vehicle.keep_runs) is read once by track_objectives and
-        # deleted: stored uncompressed, written in about a fifth of the time (BENCHMARKS.md), same numbers
-        write_run(
-            res,
-            snakemake.output.run,
-            attrs={"profile": wheel.name, "pid": snakemake.wildcards.pid},
-            compress=not snakemake.rule.startswith("track_run_temp"),
-        )
-    if (figure := figure_output(snakemake)) is not None:
+    attrs = {"profile": wheel.name, "pid": snakemake.wildcards.pid}
+    if "run" in snakemake.output.keys():
+        with stage("run file"):
+            write_run(res, snakemake.output.run, attrs=attrs)
+    if (figure := figure_output(snakemake, "run_figure")) is not None:
         with stage("figure"):
             from wpfts.report.vehicle import plot_track_run
 
             plot_track_run(res, figure, f"{wheel.name} on {p.track['rail']} {p.track['cant']}")
+    if "row" in snakemake.output.keys():
+        with stage("objectives"):
+            # the channels as the file would hold them (float32 where it does): the same bits as from the file
+            stored = res.stored(as_written=True, only=REQUIRED)
+            stored.attrs.update(attrs)
+            write_track_objectives(snakemake, stored, f"the track run of {snakemake.wildcards.pid}", log)
     log.info("stages: %s", stage.summary())
     log.info(
         "%s: %s (%s); %.0f s simulated in %.1f s wall (kernel load %.2f s before it), real-time factor %.1f",

@@ -390,25 +390,26 @@ def test_rail_file_edit_reruns_the_geometry(tmp_path, data_dir):
 
 
 def test_run_files_and_figures_not_kept_change_no_objective(test_run, tmp_path):
-    """vehicle.keep_runs none with report.profile_figures baseline: every run file is temporary and deleted
-    once processed, no sample has its figures, and the objective table is the same, value for value, as with
-    every run and figure kept (the fixture's); the default keeps the baseline's (and the recommendations')
-    runs and figures only."""
+    """vehicle.keep_runs none with report.profile_figures baseline: no run file is written (each run's
+    objectives are computed in its own job, rule track_run_objectives), no sample has its figures, and the
+    objective table is the same, value for value, as with every run file written, read back and every figure
+    drawn (the fixture's); the default keeps the baseline's (and the recommendations') runs and figures only."""
     wd, _ = test_run
     table = "results/test/objectives/table.csv"
     every = planned(tmp_path, write_config(tmp_path), table)
+    assert every["track_run"] == every["track_objectives"] == 11
+    in_one_job = {"track_run": 1, "track_objectives": 1}
     assert planned(tmp_path, write_config(tmp_path, **{"vehicle.keep_runs": "baseline"}), table) == {
         **every,
-        "track_run": 1,
-        "track_run_temp": 10,
+        **in_one_job,
+        "track_run_objectives": 10,
     }
     default = {"vehicle.keep_runs": "baseline", "report.profile_figures": "baseline"}
-    nofig = {"track_run_temp_nofig": 10, "track_objectives_nofig": 10, "critical_speed_nofig": 10, "rd_nofig": 10}
+    nofig = {"track_run_objectives_nofig": 10, "critical_speed_nofig": 10, "rd_nofig": 10}
     assert planned(tmp_path, write_config(tmp_path, **default), table) == {
         **every,
+        **in_one_job,
         **nofig,
-        "track_run": 1,
-        "track_objectives": 1,
         "critical_speed": 1,
         "rd": 1,
     }

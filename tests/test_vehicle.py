@@ -242,6 +242,15 @@ def test_frictional_power_never_negative_and_outputs_written(model, wrt, tmp_pat
     assert np.array_equal(part["contact/N"], back["contact/N"]) and part.attrs["status"] == "ok"
     with pytest.raises(InputError, match="missing channel"):
         read_run(tmp_path / "run.h5", only=("contact/nonexistent",))
+    # the run in memory at the file's precision is the file read back, bit for bit and dtype for dtype (what
+    # rule track_run_objectives computes from instead of a file), every channel; at float64, float32's rounding
+    whole = read_run(tmp_path / "run.h5")
+    mem, mem64 = res.stored(as_written=True), res.stored()
+    assert set(mem.data) == {k for k in whole.data if "@" not in k} == set(mem64.data)
+    for k, a in mem.data.items():
+        assert a.dtype == whole[k].dtype and np.array_equal(a, whole[k]), k
+        assert np.allclose(mem64[k], a, rtol=1e-6, atol=1e-30 + 1e-6 * np.abs(a).max()), k
+    assert set(res.stored(as_written=True, only=("contact/N", "time/t")).data) == {"contact/N", "time/t"}
 
 
 def test_objectives_independent_of_the_default_step(model, wrt):

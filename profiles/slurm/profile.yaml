@@ -39,9 +39,9 @@ set-resources:
   rail_comparison: {runtime: 10, mem_mb: 1000}
   track: {runtime: 10, mem_mb: 2000}             # 15 km at 0.25 m and the Fig. 3 PSDs
   track_run: {runtime: 15, mem_mb: 2000}         # 15 km at 200 km/h: 10-30 s, 95 MB of output
-  track_run_temp: {runtime: 15, mem_mb: 2000}    # the same run, its file deleted once processed (vehicle.keep_runs)
-  track_run_nofig: {runtime: 15, mem_mb: 2000}   # the same runs without the figure (report.profile_figures)
-  track_run_temp_nofig: {runtime: 15, mem_mb: 2000}
+  track_run_nofig: {runtime: 15, mem_mb: 2000}   # the same run without its figure (report.profile_figures)
+  track_run_objectives: {runtime: 15, mem_mb: 2000}        # a run not kept (vehicle.keep_runs) and its objectives
+  track_run_objectives_nofig: {runtime: 15, mem_mb: 2000}
   track_objectives: {runtime: 10, mem_mb: 2000}  # reads the run's objective channels (2-4 s), then the CCI
   track_objectives_nofig: {runtime: 10, mem_mb: 2000}
   critical_speed: {runtime: 15, mem_mb: 1000}    # 5-30 s (400 km/h down to v_cr)

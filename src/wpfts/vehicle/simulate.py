@@ -239,19 +239,32 @@ class RunResult:
     def fs(self) -> float:
         return float(self.meta["output_hz"])
 
-    def stored(self) -> "StoredRun":
-        """The run as :func:`read_run` would return it from its file (same channel names), without the file."""
+    def channels(self) -> dict:
+        """The run file's datasets: {"group/name": (array, units, file dtype)}. Bodies' states, contact and
+        floor channels are stored as float32 (7 significant digits, well past the model's accuracy), time and
+        wheelset channels as float64."""
+        return {
+            "time/t": (self.t, "s", "f8"),
+            "time/s": (self.s, "m", "f8"),
+            "time/V": (self.V, "m/s", "f8"),
+            "bodies/q": (self.q, "m, m, rad, rad, rad", "f4"),
+            "bodies/qd": (self.qd, "per s", "f4"),
+            "bodies/qdd": (self.qdd, "per s^2", "f4"),
+            "wheelsets/y_rel": (self.y_rel, "m", "f8"),
+            "wheelsets/omega": (self.omega, "rad/s", "f8"),
+            **{f"contact/{k}": (self.contact(k), u, "f4") for k, u in zip(CONTACT_FIELDS, CONTACT_UNITS)},
+            **{f"floor/{k}": (self.floor_acc[:, :, j], "m/s^2", "f4") for j, k in enumerate(("ax", "ay", "az"))},
+        }
+
+    def stored(self, as_written: bool = False, only=None) -> "StoredRun":
+        """The run as :func:`read_run` would return it from its file (same channel names), without the file.
+        With ``as_written`` each channel has the file's precision (float32 where the file stores float32), so
+        that what is computed from it equals, bit for bit, what is computed from the file read back; else the
+        integration's float64. ``only``: just these channels."""
         data = {
-            "time/t": self.t,
-            "time/s": self.s,
-            "time/V": self.V,
-            "bodies/q": self.q,
-            "bodies/qd": self.qd,
-            "bodies/qdd": self.qdd,
-            "wheelsets/y_rel": self.y_rel,
-            "wheelsets/omega": self.omega,
-            **{f"contact/{k}": self.contact(k) for k in CONTACT_FIELDS},
-            **{f"floor/{k}": self.floor_acc[:, :, j] for j, k in enumerate(("ax", "ay", "az"))},
+            k: np.asarray(a, dtype) if as_written else a
+            for k, (a, _, dtype) in self.channels().items()
+            if only is None or k in only
         }
         return StoredRun(data, {**self.meta, "status": self.status, "reason": self.reason})
 
@@ -517,53 +530,37 @@ class Simulation:
 
 
 # ----------------------------------------------------------------------------------------- files
-def write_run(res: RunResult, path: str | os.PathLike, attrs: dict | None = None, compress: bool = True) -> None:
-    """Write a run to HDF5: time, bodies, wheelsets, contact (n, wheelset, side, patch) and floor groups. With
-    ``compress`` (the default) every dataset is gzip level 1 with shuffle, which MATLAB, HDFView and h5dump read;
-    without, the datasets are stored as they are (about 3 times the size, written in a fraction of the time: for
-    a file read once and deleted)."""
+def write_run(res: RunResult, path: str | os.PathLike, attrs: dict | None = None) -> None:
+    """Write a run to HDF5: time, bodies, wheelsets, contact (n, wheelset, side, patch) and floor groups
+    (:meth:`RunResult.channels`), every dataset gzip level 1 with shuffle, which MATLAB, HDFView and h5dump
+    read."""
+    group_attrs = {
+        "bodies": {
+            "names": res.body_names,
+            "coordinates": ["y", "z", "roll", "pitch", "yaw"],
+            "pitch_of_wheelsets": "rotation about the axle beyond V t / r0 (rolling sense)",
+        },
+        "wheelsets": {
+            "description": "y_rel: lateral displacement relative to the rails (+ right); omega: rotation "
+            "speed about the axle (rolling sense); front to rear"
+        },
+        "contact": {
+            "layout": "(sample, wheelset front to rear, side [right, left], patch slot [0, 1])",
+            "convention": "forces on the wheel in the contact plane (Fx, Fy, Mz); Q, Y the wheel's force "
+            "on the rail in the track frame (Q + down, Y + right); Tgamma = frictional "
+            "work per distance, frictional power = Tgamma * V",
+        },
+        "floor": {"positions": res.floor_names},
+    }
     with atomic_path(path) as tmp:
         with h5py.File(tmp, "w", locking=H5_LOCKING) as f:
-            kw = dict(compression="gzip", compression_opts=1, shuffle=True) if compress else {}
-
-            def ds(g, name, data, units, dtype="f8"):
-                d = g.create_dataset(name, data=np.asarray(data, dtype=dtype), **kw)
+            for key, (data, units, dtype) in res.channels().items():
+                d = f.create_dataset(
+                    key, data=np.asarray(data, dtype=dtype), compression="gzip", compression_opts=1, shuffle=True
+                )
                 d.attrs["units"] = units
-
-            g = f.create_group("time")
-            ds(g, "t", res.t, "s")
-            ds(g, "s", res.s, "m")
-            ds(g, "V", res.V, "m/s")
-            g = f.create_group("bodies")
-            g.attrs["names"] = res.body_names
-            g.attrs["coordinates"] = ["y", "z", "roll", "pitch", "yaw"]
-            g.attrs["pitch_of_wheelsets"] = "rotation about the axle beyond V t / r0 (rolling sense)"
-            for name, data, u in (
-                ("q", res.q, "m, m, rad, rad, rad"),
-                ("qd", res.qd, "per s"),
-                ("qdd", res.qdd, "per s^2"),
-            ):
-                ds(g, name, data, u, "f4")
-            g = f.create_group("wheelsets")
-            ds(g, "y_rel", res.y_rel, "m")
-            ds(g, "omega", res.omega, "rad/s")
-            g.attrs["description"] = (
-                "y_rel: lateral displacement relative to the rails (+ right); omega: rotation "
-                "speed about the axle (rolling sense); front to rear"
-            )
-            g = f.create_group("contact")
-            g.attrs["layout"] = "(sample, wheelset front to rear, side [right, left], patch slot [0, 1])"
-            g.attrs["convention"] = (
-                "forces on the wheel in the contact plane (Fx, Fy, Mz); Q, Y the wheel's force "
-                "on the rail in the track frame (Q + down, Y + right); Tgamma = frictional "
-                "work per distance, frictional power = Tgamma * V"
-            )
-            for name, u in zip(CONTACT_FIELDS, CONTACT_UNITS):
-                ds(g, name, res.contact(name), u, "f4")
-            g = f.create_group("floor")
-            g.attrs["positions"] = res.floor_names
-            for k, name in enumerate(("ax", "ay", "az")):
-                ds(g, name, res.floor_acc[:, :, k], "m/s^2", "f4")
+            for g, ga in group_attrs.items():
+                f[g].attrs.update(ga)
             for k, v in {**res.meta, **(attrs or {})}.items():
                 f.attrs[k] = v
             f.attrs["status"] = res.status
