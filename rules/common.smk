@@ -128,7 +128,7 @@ NEVER = "(?!x)x"  # a wildcard constraint no profile id matches
 # the three kinds of profile id; vehicle.keep_runs and report.profile_figures each name a set of kinds
 PID_KINDS = {"baseline": "baseline", "sample": r"s\d+", "recommendation": r"rec-[A-Za-z0-9_]+-R\d+"}
 KIND_SETS = {"all": set(PID_KINDS), "baseline": {"baseline", "recommendation"}, "none": set()}
-KEPT = KIND_SETS[config["vehicle"]["keep_runs"]]  # run files kept; the others are temp()
+KEPT = KIND_SETS[config["vehicle"]["keep_runs"]]  # run files kept; the others are never written
 # figures drawn (report.profile_figures); the rules' "_nofig" variants serve the others
 FIGURED = KIND_SETS[config["report"]["profile_figures"]]
 

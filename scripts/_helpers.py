@@ -27,10 +27,11 @@ class Stages:
         return ", ".join(f"{k} {v:.2f} s" for k, v in self.times.items())
 
 
-def figure_output(snakemake, name="figure"):
-    """The path of the figure output `name`, or None in a rule's "_nofig" variant (report.profile_figures),
-    which declares no figure. The scripts import their plotting modules only when there is a figure to draw:
-    matplotlib's import is about 0.45 s of a job's start."""
+def optional_output(snakemake, name="figure"):
+    """The path of output `name`, or None in a rule variant that does not declare it: the figures in the
+    "_nofig" variants (report.profile_figures), the run file in track_run_objectives and the objective rows in
+    track_run. The scripts import their plotting modules only when there is a figure to draw: matplotlib's
+    import is about 0.45 s of a job's start."""
     return getattr(snakemake.output, name, None)
 
 

@@ -6,7 +6,7 @@ MBS-based one (paper Eqs. 11–15; Parquet row and Fig. 6)."""
 
 import numpy as np
 import pandas as pd
-from _helpers import figure_output
+from _helpers import optional_output
 
 from wpfts.assess.cci import CCI_UNITS, cci_row
 from wpfts.assess.track_run import (
@@ -25,20 +25,20 @@ from wpfts.vehicle.parameters import static_wheel_load
 __all__ = ["REQUIRED", "write_track_objectives"]
 
 
-def write_track_objectives(snakemake, r, path, log):
+def write_track_objectives(snakemake, r, name, log):
     """The objective rows, the distribution and (when the rule has them) the figures of run ``r`` (a
-    ``StoredRun`` with at least the REQUIRED channels; ``path`` names it in messages)."""
+    ``StoredRun`` with at least the REQUIRED channels; ``name`` names it in messages: its file, or the run)."""
     pid = snakemake.wildcards.pid
     q0 = static_wheel_load(snakemake.params.vehicle_file)
-    pre = prepared(r, path) if r.attrs.get("status", "ok") == "ok" else None
-    row = {"pid": pid, **track_row(r, q0, include_spin=snakemake.params.include_spin, name=path, pre=pre)}
-    figure = figure_output(snakemake)
+    pre = prepared(r, name) if r.attrs.get("status", "ok") == "ok" else None
+    row = {"pid": pid, **track_row(r, q0, include_spin=snakemake.params.include_spin, name=name, pre=pre)}
+    figure = optional_output(snakemake)
     if figure is not None:
         from wpfts.report.vehicle import plot_track_objectives
     if row["status"] == "ok":
         centres, dens, n = displacement_distribution(r)
         if figure is not None:
-            series = run_series(r, path, pre)
+            series = run_series(r, name, pre)
             plot_track_objectives(series, row, (centres, dens), figure, f"{r.attrs.get('profile', pid)}")
         log.info("%s: %s", pid, ", ".join(f"{k} = {row[k]:.6g} {UNITS[k]}" for k in OBJECTIVES))
     else:
@@ -71,7 +71,7 @@ def contact_concentration(snakemake, pid, log):
     if d is None:  # the track run did not complete: no simulated distribution, no MBS-based CCI
         log.warning("%s: no displacement distribution (the track run did not complete): CCI NaN", pid)
     write_parquet(pd.DataFrame([row]), snakemake.output.cci_row, CCI_UNITS)
-    if (figure := figure_output(snakemake, "cci_figure")) is not None:
+    if (figure := optional_output(snakemake, "cci_figure")) is not None:
         from wpfts.report.cci import plot_cci
 
         plot_cci(

@@ -2,7 +2,7 @@
 quasi-linear model (paper Sect. 3.2.1.2); Parquet row and the figure (paper Fig. 5)."""
 
 import pandas as pd
-from _helpers import figure_output, run
+from _helpers import optional_output, run
 
 from wpfts.assess.stability import ROW_UNITS, CriticalSpeedSettings, stability_row
 from wpfts.profiles import read_profile
@@ -27,7 +27,7 @@ def main(snakemake, log):
         log=lambda t, v, e: log.info("t = %.0f s, V = %.1f km/h, envelope %.3f mm", t, v * 3.6, e * 1e3),
     )
     write_parquet(pd.DataFrame([{"pid": pid, **row}]), snakemake.output.row, ROW_UNITS)
-    if (figure := figure_output(snakemake)) is not None:
+    if (figure := optional_output(snakemake)) is not None:
         from wpfts.report.stability import plot_critical_speed
 
         plot_critical_speed(res, lin, figure, f"{wheel.name} on {p.track['rail']} {p.track['cant']}")

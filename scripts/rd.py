@@ -3,7 +3,7 @@ the wheel radial deviation RD (paper Sect. 3.2.3); Parquet row, the OOR curves a
 
 import numpy as np
 import pandas as pd
-from _helpers import figure_output, run
+from _helpers import optional_output, run
 
 from wpfts.flexible.coupled import SIDES, UNITS
 from wpfts.flexible.run import prepare_rd_run, rd_row
@@ -61,7 +61,7 @@ def main(snakemake, log):
 
 def plot(res, out, snakemake, title, **kw):
     """The RD figure, when the rule has one (report.profile_figures)."""
-    if (figure := figure_output(snakemake)) is not None:
+    if (figure := optional_output(snakemake)) is not None:
         from wpfts.report.flexible import plot_rd
 
         plot_rd(res, out, figure, title, **kw)

@@ -3,7 +3,7 @@ track_run_objectives, for the runs whose files are not kept (vehicle.keep_runs),
 in the same job instead (``_track_objectives.py``): the same numbers, without a run file written, read back and
 deleted, or a second process."""
 
-from _helpers import Stages, figure_output, run
+from _helpers import Stages, optional_output, run
 from _track_objectives import REQUIRED, write_track_objectives
 
 from wpfts.profiles import read_profile
@@ -22,15 +22,15 @@ def main(snakemake, log):
     with stage("run (kernel load and integration)"):
         res = sim.run(chunk_s=10.0, log=lambda t, s: log.info("t = %.0f s, s = %.0f m", t, s))
     attrs = {"profile": wheel.name, "pid": snakemake.wildcards.pid}
-    if "run" in snakemake.output.keys():
+    if (path := optional_output(snakemake, "run")) is not None:
         with stage("run file"):
-            write_run(res, snakemake.output.run, attrs=attrs)
-    if (figure := figure_output(snakemake, "run_figure")) is not None:
+            write_run(res, path, attrs=attrs)
+    if (figure := optional_output(snakemake, "run_figure")) is not None:
         with stage("figure"):
             from wpfts.report.vehicle import plot_track_run
 
             plot_track_run(res, figure, f"{wheel.name} on {p.track['rail']} {p.track['cant']}")
-    if "row" in snakemake.output.keys():
+    if optional_output(snakemake, "row") is not None:
         with stage("objectives"):
             # the channels as the file would hold them (float32 where it does): the same bits as from the file
             stored = res.stored(as_written=True, only=REQUIRED)
