@@ -20,7 +20,6 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from wpfts.contact.exact import exact_rolling
 from wpfts.contact.fastsim import Creepage, FastsimCells, FastsimGrid, Patch, fastsim_kernel
 from wpfts.contact.kalker import TABLE, kalker_kernel
 from wpfts.wear.archard import (
@@ -39,34 +38,34 @@ from wpfts.wear.archard import (
     PW_XI,
     WearLaw,
     _strip_depths,
-    jendel_k,
+    _strip_depths_exact,
 )
+from wpfts.wear.slip_table import direct_wear
 
 G, NU, MU, V = 82e9, 0.28, 0.3, 200 / 3.6
 
 
-_MAT, _WMAP = WearLaw().arrays()
+_MAT, _WMAP = WearLaw(slip="fastsim").arrays()
 H = _MAT[M_H]
-# the wear kernel's own map, cell by cell on the exact theory's grid
-_jendel = np.vectorize(lambda p, v: jendel_k(p, v, _WMAP))
+_TMAT, _ = WearLaw().arrays()
+_TABLES = WearLaw().tables()
 
 
 def exact_wear(a, b, N, xi, eta, phi, grid):
-    """(Jendel wear volume per metre rolled m³/m, share of the frictional work sliding above 0.2 m/s, work J/m)
-    from the exact theory's slip field."""
-    ex = exact_rolling(a, b, N, xi, eta, phi, mu=MU, G=G, nu=NU, grid=(grid, grid))
-    dA = (ex.x[1] - ex.x[0]) * (ex.y[1] - ex.y[0])
-    s, tau = np.hypot(ex.sx, ex.sy), np.hypot(ex.px, ex.py)
-    X, Y = np.meshgrid(ex.x, ex.y)
-    p = 3 * N / (2 * np.pi * a * b) * np.sqrt(np.clip(1 - (X / a) ** 2 - (Y / b) ** 2, 0, None)) * ex.inside
-    # as for FASTSIM's cells: the slips scaled so that they sum to the exact work of the solution's forces (the
-    # first-order grid resolves the thin slip zone of small creepages only as it is refined)
-    cells_work, work = float(np.sum(tau * s) * dA), -(ex.Fx * xi + ex.Fy * eta + ex.Mz * phi)
-    s = s * (work / cells_work if cells_work > 0 and work > 0 else 1.0)
-    fast = (
-        float(np.sum((tau * s)[s * V > JENDEL_MAP["v1_m_s"]]) * dA) / float(np.sum(tau * s) * dA) if work > 0 else 0.0
-    )
-    return float(np.sum(_jendel(p, s * V) * p * s) * dA / H), fast, float(work)
+    """(Jendel wear volume per metre rolled m³/m, share of the frictional work sliding above 0.2 m/s, work J/m,
+    lateral centroid of the wear m) from the exact theory's slip field (the tabulated kernel's reference)."""
+    vol, rows, y, work, fast = direct_wear(a, b, N, xi, eta, phi, V, MU, G, _WMAP, H, grid)
+    return vol, fast, work, float(np.sum(rows * y) / np.sum(rows)) if vol > 0 else 0.0
+
+
+def table_wear(a, b, N, xi, eta, phi):
+    """(Jendel wear volume m³/m, its lateral centroid m) from the wear kernel's tabulated exact slip field."""
+    pw = np.zeros(NPW)
+    pw[[PW_A, PW_B, PW_N, PW_XI, PW_ETA, PW_PHI, PW_V, PW_MU]] = a, b, N, xi, eta, phi, V, MU
+    depth = np.zeros(_TABLES[0].shape[4])
+    volume = _strip_depths_exact(pw, _TMAT, _WMAP, _TABLES, np.zeros(_TABLES[0].shape[4:]), depth)
+    y = -b + (np.arange(depth.size) + 0.5) * 2 * b / depth.size
+    return float(volume), float(np.sum(depth * y) / np.sum(depth)) if volume > 0 else 0.0
 
 
 def fastsim_wear(a, b, N, xi, eta, phi):
@@ -98,9 +97,9 @@ def single_patches(grid):
     print(f"one patch a = {a * 1e3} mm, b = {b * 1e3} mm, N = {N / 1e3:g} kN, V = 200 km/h, exact grid {grid}²:")
     print(
         "| ξ | η | φ 1/m | work J/m exact / FASTSIM | work above 0.2 m/s exact / FASTSIM "
-        "| Jendel wear mm³/km exact / FASTSIM | ratio |"
+        "| Jendel wear mm³/km exact / FASTSIM | ratio | kernel's table / exact | centroid mm exact / table |"
     )
-    print("|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|")
     for xi, eta, phi in (
         (7.4e-5, 9.2e-5, 0.059),
         (3.5e-4, 4.3e-4, 0.10),
@@ -108,11 +107,12 @@ def single_patches(grid):
         (1e-3, 0.0, 0.0),
         (2e-3, 1e-3, 0.1),
     ):
-        we, fe, ke = exact_wear(a, b, N, xi, eta, phi, grid)
+        we, fe, ke, ce = exact_wear(a, b, N, xi, eta, phi, grid)
         wf, ff, kf = fastsim_wear(a, b, N, xi, eta, phi)
+        wt, ct = table_wear(a, b, N, xi, eta, phi)
         print(
             f"| {xi:g} | {eta:g} | {phi:g} | {ke:.3g} / {kf:.3g} | {fe:.0%} / {ff:.0%} "
-            f"| {we * 1e12:.3g} / {wf * 1e12:.3g} | {wf / we:.1f} |"
+            f"| {we * 1e12:.3g} / {wf * 1e12:.3g} | {wf / we:.1f} | {wt / we:.3f} | {ce * 1e3:.2f} / {ct * 1e3:.2f} |"
         )
 
 
@@ -138,17 +138,30 @@ def run_patches(n, grid, seed, alpha=None):
     idx = np.argwhere(c["N"] > 0)
     pick = idx[np.random.default_rng(seed).choice(len(idx), size=n, replace=False)]
     t0 = time.perf_counter()
-    tot_e = tot_f = 0.0
+    tot_e = tot_f = tot_t = 0.0
+    per = []
     for i in pick:
         i = tuple(i)
         args = (c["a"][i], c["b"][i], c["N"][i], c["xi"][i], c["eta"][i], c["spin"][i])
-        tot_e += exact_wear(*args, grid)[0]
+        e, _, _, ce = exact_wear(*args, grid)
+        t, ct = table_wear(*args)
+        tot_e += e
+        tot_t += t
         tot_f += fastsim_wear(*args)[0]
+        per.append((e, t, abs(ce - ct) / args[1]))
     print(
         f"\n{n} patches drawn from the {len(idx)} in contact of {wheel.name}'s default track run "
         f"(all wheels; seed {seed}): "
         f"summed Jendel wear {tot_e * 1e12:.4g} mm³/km from the exact theory's slips against {tot_f * 1e12:.4g} from "
         f"FASTSIM's cells, ratio {tot_f / tot_e:.2f} ({time.perf_counter() - t0:.0f} s)"
+    )
+    e, t, dc = np.array(per).T
+    big = e >= np.sort(e)[::-1][np.searchsorted(np.cumsum(np.sort(e)[::-1]), 0.9 * e.sum())]
+    print(
+        f"the wear kernel's table: summed {tot_t * 1e12:.4g} mm³/km, {tot_t / tot_e:.3f} of the direct solutions'; "
+        f"per patch, over the {big.sum()} patches that make 90 % of the wear: table / direct median "
+        f"{np.median(t[big] / e[big]):.3f}, range {np.min(t[big] / e[big]):.3f} … {np.max(t[big] / e[big]):.3f}; "
+        f"lateral centroid of the wear apart by at most {np.max(dc[big]):.3f} b (median {np.median(dc[big]):.3f} b)"
     )
 
 

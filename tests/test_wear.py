@@ -1,4 +1,5 @@
-"""Long-term wheel wear: Archard with Jendel's map on FASTSIM cells, the profile update, the mileage loop."""
+"""Long-term wheel wear: Archard with Jendel's map on the exact theory's (tabulated) or FASTSIM's slip field, the
+profile update, the mileage loop."""
 
 import json
 import subprocess
@@ -51,7 +52,7 @@ def _patch(N=50e3, xi=0.05, eta=0.0, phi=0.0, a=6e-3, b=4e-3, V=50.0, sigma=0.05
 def _wear(rows, law, n=2000, dsig=1e-4):
     out, vol = np.zeros((1, n)), np.zeros(1)
     mat, wmap = law.arrays()
-    A.wear_kernel(rows, mat, wmap, 0.0, dsig, out, vol)
+    A.wear_kernel(rows, mat, wmap, law.tables(), 0.0, dsig, out, vol)
     return out[0], vol[0]
 
 
@@ -63,19 +64,21 @@ def test_jendel_map_regions():
     assert [A.jendel_k(1e9, v, wmap) for v in (0.0, 0.19, 0.2, 0.69, 0.7, 5.0)] == [2.0, 2.0, 3.0, 3.0, 4.0, 4.0]
 
 
-def test_archard_full_sliding_by_hand():
+@pytest.mark.parametrize("slip", A.SLIPS)
+def test_archard_full_sliding_by_hand(slip):
     """A patch in full sliding (ξ = 5 %, far above the ~0.3 % of saturation) with one wear coefficient: the
     volume removed per metre rolled is Archard's k N ξ / H (sliding distance ξ per metre, normal force N), by
-    hand 1e-3 · 50 kN · 0.05 / 2.75 GPa = 9.09e-10 m³; within 1 %."""
-    law = A.WearLaw(k=(1e-3,) * 4, hardness=H)
+    hand 1e-3 · 50 kN · 0.05 / 2.75 GPa = 9.09e-10 m³; within 1 %, on either slip field."""
+    law = A.WearLaw(k=(1e-3,) * 4, hardness=H, slip=slip)
     _, vol = _wear(_patch(), law)
     assert vol == pytest.approx(1e-3 * 50e3 * 0.05 / H, rel=0.01)
 
 
-def test_worn_area_times_circumference_is_the_worn_mass():
+@pytest.mark.parametrize("slip", A.SLIPS)
+def test_worn_area_times_circumference_is_the_worn_mass(slip):
     """The depth spread on the profile, integrated across it and around the circumference 2πr, times the
     density, is the mass the cells removed (Jendel's map, partial slip with spin): within 1 %."""
-    law = A.WearLaw()
+    law = A.WearLaw(slip=slip)
     rows = np.vstack(
         [
             _patch(xi=x, eta=e, phi=p, ds=d)
@@ -93,16 +96,17 @@ def test_wear_converges_with_the_fastsim_grid():
     """The cell slips are scaled to the patch's exact frictional work, so the worn volume does not depend on
     the grid: 10 × 10 against 60 × 40 within 3 % in partial slip with spin (unscaled: a factor 2)."""
     rows = _patch(xi=1.5e-3, eta=-8e-4, phi=0.15, V=55.0)
-    v = [_wear(rows, A.WearLaw(nx=nx, ny=ny))[1] for nx, ny in ((10, 10), (60, 40))]
+    v = [_wear(rows, A.WearLaw(nx=nx, ny=ny, slip="fastsim"))[1] for nx, ny in ((10, 10), (60, 40))]
     assert v[0] == pytest.approx(v[1], rel=0.03)
 
 
-def test_left_wheel_strip_goes_the_other_way():
+@pytest.mark.parametrize("slip", A.SLIPS)
+def test_left_wheel_strip_goes_the_other_way(slip):
     """Spin makes the wear asymmetric across the patch; the left wheel's patch lies mirrored on its profile."""
-    right, _ = _wear(_patch(xi=1e-3, phi=0.4, sign=1.0), A.WearLaw())
-    left, _ = _wear(_patch(xi=1e-3, phi=0.4, sign=-1.0), A.WearLaw())
+    right, _ = _wear(_patch(xi=1e-3, phi=0.4, sign=1.0), A.WearLaw(slip=slip))
+    left, _ = _wear(_patch(xi=1e-3, phi=0.4, sign=-1.0), A.WearLaw(slip=slip))
     c = int(round(0.05 / 1e-4))
-    assert not np.allclose(right, left)
+    assert not np.allclose(right, left, atol=1e-3 * right.max())
     assert np.allclose(right[c - 60 : c + 61], left[c - 60 : c + 61][::-1], rtol=1e-9, atol=1e-18)
 
 
@@ -161,6 +165,10 @@ def test_settings_reject_bad_input():
             WearSettings(**kw)
     with pytest.raises(InputError, match="wear.law"):
         A.WearLaw(law="magic")
+    with pytest.raises(InputError, match="wear.slip"):
+        A.WearLaw(slip="cartoon")
+    with pytest.raises(InputError, match="contact.nu"):
+        A.WearLaw(nu=0.3).tables()
 
 
 def test_reprofiling_mileage():
@@ -420,3 +428,56 @@ def test_a_stopped_loop_goes_on_from_its_checkpoint_bit_for_bit(short_track, tmp
         load_checkpoint(path, key, full)[0] is None
         and "not a readable checkpoint" in load_checkpoint(path, key, full)[1]
     )
+
+
+# patches of the paper's run (S1002, 200 km/h): the medians of a, b, N and of the creepages, their 90th percentiles,
+# larger creepages (curving), a flange-like narrow patch with spin and a long one
+_RUN_PATCHES = (
+    (5.53e-3, 5.33e-3, 54.5e3, 7.4e-5, 9.2e-5, 0.059),
+    (5.53e-3, 5.33e-3, 54.5e3, 3.5e-4, 4.3e-4, 0.10),
+    (5.53e-3, 5.33e-3, 54.5e3, 1e-3, 0.0, 0.0),
+    (5.53e-3, 5.33e-3, 54.5e3, 2e-3, -1e-3, 0.1),
+    (3.0e-3, 8.0e-3, 40e3, -5e-4, 1.5e-3, 1.2),
+    (8.0e-3, 3.5e-3, 60e3, 6e-4, 3e-4, -0.3),
+)
+
+
+@pytest.mark.parametrize("patch", _RUN_PATCHES)
+def test_slip_table_gives_the_exact_theorys_wear(patch):
+    """The wear kernel's tabulated exact slip field against the exact theory solved for the patch itself (80²
+    elements, no table): the Jendel volume per metre rolled within 10 % (measured 0.5–6.4 %) and the lateral
+    centroid of the wear within 0.1 b, on patches the vehicle reaches (between the table's nodes)."""
+    from wpfts.wear.slip_table import direct_wear
+
+    a, b, N, xi, eta, phi = patch
+    law = A.WearLaw()
+    mat, wmap = law.arrays()
+    rows = _patch(N=N, xi=xi, eta=eta, phi=phi, a=a, b=b, V=55.6)
+    tables = law.tables()
+    depth = np.zeros(tables[0].shape[4])
+    vol = A._strip_depths_exact(rows[0], mat, wmap, tables, np.zeros(tables[0].shape[4:]), depth)
+    ref, ref_rows, y, _, _ = direct_wear(a, b, N, xi, eta, phi, 55.6, 0.3, law.G, wmap, law.hardness)
+    yt = -b + (np.arange(depth.size) + 0.5) * 2 * b / depth.size
+    print(f"{patch}: table {vol:.4g}, direct {ref:.4g}, ratio {vol / ref:.3f}")
+    assert vol == pytest.approx(ref, rel=0.10)
+    assert np.sum(depth * yt) / np.sum(depth) == pytest.approx(np.sum(ref_rows * y) / np.sum(ref_rows), abs=0.1 * b)
+
+
+def test_slip_table_symmetries():
+    """All creepages reversed: the same |s| field; (ξ, −η, −φ): the field mirrored across the patch."""
+    from wpfts.wear.slip_table import SPEC, load_table, slip_strips
+
+    values, log_mean, par = load_table()
+    out = [np.zeros(values.shape[4:]) for _ in range(3)]
+    levels = [
+        slip_strips(1.3, *c, values, log_mean, par, o)
+        for o, c in zip(out, ((0.05, 0.12, 0.3), (-0.05, -0.12, -0.3), (0.05, -0.12, -0.3)))
+    ]
+    assert levels[0] > 0 and levels[0] == levels[1] == levels[2]
+    assert np.array_equal(out[0], out[1])
+    assert np.array_equal(out[0], out[2][::-1])
+    nl = SPEC["n_level"]
+    assert out[0][:, :nl].sum() == pytest.approx(1.0, abs=1e-6)  # the work by level, and by pressure
+    assert out[0][:, nl:].sum() == pytest.approx(1.0, abs=1e-6)
+    assert np.allclose(out[0][:, :nl].sum(axis=1), out[0][:, nl:].sum(axis=1), atol=1e-6)
+    assert not np.allclose(out[0], out[0][::-1])

@@ -1,8 +1,18 @@
-"""Wheel wear of a track run, per wheel and across the profile: Hertz–FASTSIM–Archard (Jendel's map) or USFD.
+"""Wheel wear of a track run, per wheel and across the profile: Archard with Jendel's map on the exact theory's
+slip field (default) or on FASTSIM's cells (Hertz–FASTSIM–Jendel, the paper's), or USFD on FASTSIM's cells.
 
-For every recorded contact patch (ellipse a × b, normal force N, creepages ξ, η, spin φ, rolling speed V)
-FASTSIM gives the traction and the local slip s (–) of each cell (:mod:`wpfts.contact.fastsim`). Per
-cell, with p the Hertzian normal pressure 3N/(2πab)·√(1 − x²/a² − y²/b²) at the cell centre and the
+For every recorded contact patch (ellipse a × b, normal force N, creepages ξ, η, spin φ, rolling speed V) the
+slip field gives the local slip s (–):
+
+* ``slip = "exact"``: Kalker's exact theory, tabulated (:mod:`wpfts.wear.slip_table`): per strip of the patch
+  its share of the patch's frictional work −(Fx ξ + Fy η + Mz φ) (forces from the vehicle loop's creep table)
+  by slip level and by pressure, so the map's coefficient is taken on the exact slip velocities;
+* ``slip = "fastsim"``: FASTSIM's traction and slip of each cell (:mod:`wpfts.contact.fastsim`), the slips
+  scaled to the exact work of FASTSIM's own forces. FASTSIM's trailing-edge slip is set by its traction bound,
+  not by the creepage (about 16 μ p0 / (3 C11 G)), and puts most of the work above Jendel's first velocity
+  bound where the exact theory puts little (docs/model.md §18).
+
+Per cell, with p the Hertzian normal pressure 3N/(2πab)·√(1 − x²/a² − y²/b²) at the cell centre and the
 sliding velocity v = |s|·V:
 
 * **Archard** (default): depth removed as the cell passes, Δz = k(p, v)·p·|s|·Δx / H (Δx: the cell's length
@@ -35,7 +45,9 @@ from wpfts.assess.usfd import STEEL_DENSITY
 from wpfts.contact.creep import BOUNDS
 from wpfts.contact.fastsim import PARABOLIC, Creepage, FastsimCells, FastsimGrid, Patch, fastsim_kernel
 from wpfts.contact.kalker import TABLE, kalker_kernel
+from wpfts.contact.table import table_kernel
 from wpfts.errors import InputError
+from wpfts.wear.slip_table import SP_DLEV, SP_LEV0, SP_NP, slip_strips
 
 #: Jendel's dry wear map (Jendel 2002, as quoted in ``shared/reference/vehicle_contact.md`` §3.3: ranges
 #: k1 300–400, k2 1–10, k3 30–40, k4 1–10, all ×1e-4): the middle of each range, and the bounds p > 0.8 H,
@@ -44,12 +56,15 @@ JENDEL_MAP = {"k1": 350e-4, "k2": 5.5e-4, "k3": 35e-4, "k4": 5.5e-4, "p_seizure_
 #: wheel hardness, GPa: ER7 wheel steel (EN 13262: rim at least 245 HB; about 280 HV in service = 2.75 GPa)
 HARDNESS_GPA = 2.75
 LAWS = ("archard", "usfd")
+#: the slip field the local law is applied to: Kalker's exact theory (tabulated, :mod:`wpfts.wear.slip_table`) or
+#: FASTSIM's cells (Kalker's simplified theory, the paper's Hertz–FASTSIM–Jendel procedure)
+SLIPS = ("exact", "fastsim")
 
 # columns of the patch array given to the kernel
 (PW_WHEEL, PW_A, PW_B, PW_N, PW_XI, PW_ETA, PW_PHI, PW_SIGN, PW_SIGMA, PW_DS, PW_V, PW_MU, PW_R) = range(13)
 NPW = 13
-# material array: G, nu, hardness (Pa), law (0 Archard, 1 USFD), nx, ny, traction bound
-(M_G, M_NU, M_H, M_LAW, M_NX, M_NY, M_BOUND) = range(7)
+# material array: G, nu, hardness (Pa), law (0 Archard, 1 USFD), FASTSIM nx, ny, traction bound, slip field
+(M_G, M_NU, M_H, M_LAW, M_NX, M_NY, M_BOUND, M_SLIP) = range(8)
 
 
 @dataclass(frozen=True)
@@ -66,6 +81,7 @@ class WearLaw:
     nx: int = 20
     ny: int = 20
     bound: str = "parabolic"
+    slip: str = "exact"
 
     def __post_init__(self):
         if self.law not in LAWS:
@@ -76,26 +92,66 @@ class WearLaw:
             raise InputError("wear.jendel_map: need 0 < v1_m_s < v2_m_s and p_seizure_H > 0")
         if self.bound not in BOUNDS or not (self.nx >= 2 and self.ny >= 2):
             raise InputError(f"wear: FASTSIM grid {self.nx} x {self.ny} / bound '{self.bound}' not usable")
+        if self.slip not in SLIPS:
+            raise InputError(f"wear.slip '{self.slip}': unknown (known: {', '.join(SLIPS)})")
+        if self.law == "usfd" and self.slip != "fastsim":
+            raise InputError(
+                "wear.law usfd: its rate depends on each cell's frictional power, which the exact slip table does "
+                "not keep (it keeps each strip's work by slip level); set wear.slip: fastsim"
+            )
 
     def arrays(self) -> tuple[np.ndarray, np.ndarray]:
         """(material, map) arrays of the kernel."""
         mat = np.array(
-            [self.G, self.nu, self.hardness, LAWS.index(self.law), self.nx, self.ny, BOUNDS[self.bound]], float
+            [
+                *(self.G, self.nu, self.hardness, LAWS.index(self.law), self.nx, self.ny, BOUNDS[self.bound]),
+                SLIPS.index(self.slip),
+            ],
+            float,
         )
         wmap = np.array([*self.k, self.p_seizure_H * self.hardness, *self.v_bounds], float)
         return mat, wmap
 
+    def tables(self) -> tuple:
+        """(slip table values, log s̄, parameters, creep table values, parameters) of the exact slip field; small
+        placeholders for FASTSIM's (the kernel does not read them)."""
+        if self.slip == "fastsim":
+            slip = (np.zeros((2, 2, 2, 2, 1, 1)), np.zeros((2, 2, 2, 2)), np.zeros(10))
+            return (*slip, np.zeros((4, 2, 2, 2, 3)), np.zeros(8))
+        from wpfts.contact.table import SPEC as CREEP_SPEC
+        from wpfts.contact.table import load_table as load_creep
+        from wpfts.wear.slip_table import SPEC as SLIP_SPEC
+        from wpfts.wear.slip_table import load_table as load_slip
+
+        for name, spec in (("creep", CREEP_SPEC), ("slip", SLIP_SPEC)):
+            if abs(self.nu - spec["nu"]) > 1e-12:
+                raise InputError(
+                    f"contact.nu = {self.nu}: the exact-theory {name} table of the wear kernel is built for "
+                    f"nu = {spec['nu']} (set wear.slip: fastsim, or rebuild the table)"
+                )
+        return (*load_slip(), *load_creep())
+
 
 @njit(cache=True)
-def jendel_k(p, v, wmap):
-    """Wear coefficient of Jendel's map at pressure p (Pa) and sliding velocity v (m/s)."""
-    if p > wmap[4]:
-        return wmap[0]
+def jendel_seized(p, wmap):
+    """Whether pressure p (Pa) lies in the seizure region of Jendel's map (coefficient k1 at any velocity)."""
+    return p > wmap[4]
+
+
+@njit(cache=True)
+def jendel_k_sliding(v, wmap):
+    """Wear coefficient of Jendel's map below the seizure pressure at sliding velocity v (m/s)."""
     if v < wmap[5]:
         return wmap[1]
     if v < wmap[6]:
         return wmap[2]
     return wmap[3]
+
+
+@njit(cache=True)
+def jendel_k(p, v, wmap):
+    """Wear coefficient of Jendel's map at pressure p (Pa) and sliding velocity v (m/s)."""
+    return wmap[0] if jendel_seized(p, wmap) else jendel_k_sliding(v, wmap)
 
 
 @njit(cache=True)
@@ -159,13 +215,71 @@ def _strip_depths(pw, mat, wmap, grids, depth):
 
 
 @njit(cache=True)
-def wear_kernel(patches, mat, wmap, sigma0, dsigma, out, volume):
+def _strip_depths_exact(pw, mat, wmap, tables, strips, depth):
+    """The same as :func:`_strip_depths` (Jendel's map) on the exact theory's slip field
+    (:mod:`wpfts.wear.slip_table`): each strip's share of the patch's frictional work −(Fx ξ + Fy η + Mz φ)
+    (forces from the creep table of the vehicle loop), split by slip level and by pressure; the map's
+    coefficient averaged over each bin (four points a bin)."""
+    slip_values, slip_log_mean, slip_par, creep_values, creep_par = tables
+    a, b, N, V, mu, G = pw[PW_A], pw[PW_B], pw[PW_N], pw[PW_V], pw[PW_MU], mat[M_G]
+    xi, eta, phi = pw[PW_XI], pw[PW_ETA], pw[PW_PHI]
+    p0 = 3.0 * N / (2.0 * np.pi * a * b)
+    k = G / (mu * p0)
+    depth[:] = 0.0
+    c = np.sqrt(a * b)
+    level = slip_strips(a / b, k * xi, k * eta, k * phi * c, slip_values, slip_log_mean, slip_par, strips)
+    if level == 0.0:
+        return 0.0
+    Fx, Fy, Mz = table_kernel(a, b, N, mu, G, xi, eta, phi, creep_values, creep_par)
+    work = max(-(Fx * xi + Fy * eta + Mz * phi), 0.0)  # J per metre rolled
+    ns, nb = strips.shape
+    nl = nb - int(slip_par[SP_NP])
+    npr = nb - nl
+    kv = np.empty(nl)  # the map's coefficient of each level bin (below the seizure pressure)
+    for q in range(nl):
+        kk = 0.0
+        for m in range(4):
+            s = mu * p0 / G * level * np.exp(slip_par[SP_LEV0] + (q + (m + 0.5) / 4.0) * slip_par[SP_DLEV])
+            kk += jendel_k_sliding(s * V, wmap)
+        kv[q] = 0.25 * kk
+    seized = np.empty(npr)  # share of each pressure bin above the seizure pressure
+    for q in range(npr):
+        n = 0
+        for m in range(4):
+            n += jendel_seized(p0 * (q + (m + 0.5) / 4.0) / npr, wmap)
+        seized[q] = 0.25 * n
+    dy = 2.0 * b / ns
+    vol = 0.0
+    for j in range(ns):
+        wj = 0.0
+        sliding = 0.0
+        for q in range(nl):
+            wj += strips[j, q]
+            sliding += strips[j, q] * kv[q]
+        if wj <= 0.0:
+            continue
+        z = 0.0
+        for q in range(npr):
+            z += strips[j, nl + q] * seized[q]
+        z = min(z, wj)
+        d = work * (wmap[0] * z + (1.0 - z / wj) * sliding) / (mu * mat[M_H] * dy)
+        depth[j] = d
+        vol += d * dy
+    return vol
+
+
+@njit(cache=True)
+def wear_kernel(patches, mat, wmap, tables, sigma0, dsigma, out, volume):
     """Accumulate the wear depth of every patch row (columns PW_*: PW_DS the distance run that the row stands
     for, PW_R the rolling radius at the contact) into ``out[wheel, grid]`` (m, normal to the profile, on the
     arc-length grid σ0 + i·dσ) and the volume removed per wheel into ``volume[wheel]`` (m³, summed over the
-    cells before the spreading: Σ out·dσ·2πr must give it back)."""
+    cells before the spreading: Σ out·dσ·2πr must give it back). ``tables``: :meth:`WearLaw.tables`."""
+    exact = mat[M_SLIP] < 0.5
     nx, ny = int(mat[M_NX]), int(mat[M_NY])
     grids = (np.zeros((ny, nx)), np.zeros((ny, nx)), np.zeros((ny, nx)), np.zeros((ny, nx)), np.zeros((ny, nx)))
+    strips = np.zeros((tables[0].shape[4], tables[0].shape[5]))
+    if exact:
+        ny = strips.shape[0]
     depth = np.zeros(ny)
     ng = out.shape[1]
     for i in range(patches.shape[0]):
@@ -173,7 +287,10 @@ def wear_kernel(patches, mat, wmap, sigma0, dsigma, out, volume):
         if pw[PW_N] <= 0.0 or pw[PW_DS] <= 0.0:
             continue
         wheel = int(pw[PW_WHEEL])
-        vol = _strip_depths(pw, mat, wmap, grids, depth)
+        if exact:
+            vol = _strip_depths_exact(pw, mat, wmap, tables, strips, depth)
+        else:
+            vol = _strip_depths(pw, mat, wmap, grids, depth)
         weight = pw[PW_DS] / (2.0 * np.pi * pw[PW_R])  # passages of one surface element over the distance
         b = pw[PW_B]
         dy = 2.0 * b / ny
@@ -249,6 +366,6 @@ def run_wear(run, profile, law: WearLaw, mu: float, r0: float, dsigma: float = 1
     out = np.zeros((len(wheels), sigma.size))
     volume = np.zeros(len(wheels))
     mat, wmap = law.arrays()
-    wear_kernel(np.ascontiguousarray(rows), mat, wmap, 0.0, dsigma, out, volume)
+    wear_kernel(np.ascontiguousarray(rows), mat, wmap, law.tables(), 0.0, dsigma, out, volume)
     s = np.asarray(run["time/s"][::every], float)
     return RunWear(sigma, out, volume, float(s[-1] - s[0]), wheels)

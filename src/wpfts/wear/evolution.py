@@ -100,6 +100,7 @@ class WearSettings:
             nx=int(contact.get("fastsim_grid", (20, 20))[0]),
             ny=int(contact.get("fastsim_grid", (20, 20))[1]),
             bound=contact.get("traction_bound", "parabolic"),
+            slip=w.get("slip", "exact"),
         )
         sm = w.get("smoothing") or {}
         total = float(w.get("total_km", 150000.0))
