@@ -1,6 +1,7 @@
 """Benchmark of the long-term wear: the wear of one track run (S1002/60E2, the paper's 15 km track at 200 km/h,
-100 Hz of the run's samples, FASTSIM 20 × 20, Jendel's map) and one update step of the loop (run, wear,
-smoothing, update, measures). Usage: .venv/bin/python bench/bench_wear.py [repeats]"""
+100 Hz of the run's samples, Jendel's map on the configured slip field ``wear.slip``, exact by default) and one
+update step of the loop (run, wear, smoothing, update, measures). Usage: .venv/bin/python bench/bench_wear.py
+[repeats]"""
 
 import statistics
 import sys

@@ -379,8 +379,8 @@ def test_a_stopped_loop_goes_on_from_its_checkpoint_bit_for_bit(short_track, tmp
 
     cfg, simulate = short_track
     wheel = wheel_profile("S1002", 1e-4)
-    full = WearSettings(total_km=3000.0, threshold_mm=0.1, save_km=(1500.0, 3000.0))
-    half = WearSettings(total_km=1500.0, threshold_mm=0.1, save_km=(1500.0,))
+    full = WearSettings(total_km=3000.0, threshold_mm=0.03, save_km=(1500.0, 3000.0))
+    half = WearSettings(total_km=1500.0, threshold_mm=0.03, save_km=(1500.0,))
     key = fingerprint(wheel, full, track=cfg["track"])
     assert key == fingerprint(wheel, half, track=cfg["track"])  # the mileage is not part of it
     path = tmp_path / "checkpoint.npz"
@@ -415,7 +415,7 @@ def test_a_stopped_loop_goes_on_from_its_checkpoint_bit_for_bit(short_track, tmp
     assert sorted(h.saved) == sorted(ref.saved) == [1500, 3000]
     assert all(np.array_equal(h.saved[k].z, ref.saved[k].z) for k in ref.saved)
     # what cannot go on: another wheel or configuration, other stops before the checkpoint, a shorter mileage
-    other = WearSettings(total_km=3000.0, threshold_mm=0.1, save_km=(1000.0, 3000.0))
+    other = WearSettings(total_km=3000.0, threshold_mm=0.03, save_km=(1000.0, 3000.0))
     for k, s, said in (
         (fingerprint(wheel, full, track=None), full, "another wheel, configuration"),
         (key, other, "stopped its steps at [1500.0, 3000.0] km, this loop would at [1000.0, 3000.0] km"),

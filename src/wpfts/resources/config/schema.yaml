@@ -288,6 +288,10 @@ properties:
     properties:
       profiles: {enum: [recommended, all, none], default: recommended}
       law: {enum: [archard, usfd], default: archard}
+      slip:
+        enum: [exact, fastsim]
+        default: exact
+        description: the slip field of the local law (exact = Kalker's theory, tabulated; fastsim = FASTSIM's cells, needed for usfd)
       hardness_GPa: {type: number, exclusiveMinimum: 0, default: 2.75}
       jendel_map:
         type: object
