@@ -35,7 +35,7 @@ R_min the slip level follows Carter's small-creepage law (slip zone ∝ R, press
 so |s| ∝ √R and m ∝ 1/√R); above R_max the patch slides wholly and m is constant.
 
 The table is a versioned data file (``data/slip_table.npz``) built by ``python -m wpfts.wear.slip_table
---workers 2`` (about 10 minutes on two cores); its definition is checked on loading.
+--workers 2`` (about 5 minutes on two cores); its definition is checked on loading.
 """
 
 from __future__ import annotations

@@ -136,6 +136,7 @@ report:
 wear:                         # long-term wheel wear (paper Fig. 14): config/README.md, docs/model.md §wear
   profiles: recommended       # recommended (baseline and every recommendation) | all (every sample too) | none
   law: archard                # archard (Jendel's map) | usfd
+  slip: exact                 # the slip field the law is applied to: exact (Kalker's theory, tabulated) | fastsim
   hardness_GPa: 2.75          # wheel hardness H (ER7, about 280 HV)
   jendel_map: {k1: 3.5e-2, k2: 5.5e-4, k3: 3.5e-3, k4: 5.5e-4, p_seizure_H: 0.8, v1_m_s: 0.2, v2_m_s: 0.7}
   total_km: 150000.0          # mileage worn
