@@ -481,3 +481,16 @@ def test_slip_table_symmetries():
     assert out[0][:, nl:].sum() == pytest.approx(1.0, abs=1e-6)
     assert np.allclose(out[0][:, :nl].sum(axis=1), out[0][:, nl:].sum(axis=1), atol=1e-6)
     assert not np.allclose(out[0], out[0][::-1])
+
+
+def test_slip_table_file_is_checked(tmp_path):
+    """A slip table of another definition, or no file, is refused with the command that rebuilds it."""
+    from wpfts.files import write_versioned_npz
+    from wpfts.wear import slip_table as S
+
+    bad = tmp_path / "slip_table.npz"
+    write_versioned_npz(bad, S.VERSION, {**S.SPEC, "grid": 12}, {"values": np.zeros(2), "log_mean": np.zeros(2)})
+    for path, said in ((bad, "does not match the generator"), (tmp_path / "missing.npz", "cannot be read")):
+        with pytest.raises(InputError, match=said) as e:
+            S.load_table(path)
+        assert "python -m wpfts.wear.slip_table" in str(e.value)

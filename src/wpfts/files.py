@@ -68,3 +68,59 @@ def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
         with contextlib.suppress(FileNotFoundError):
             tmp_path.unlink()
         raise
+
+
+def write_versioned_npz(path: Path, version: str, spec: dict, arrays: dict) -> None:
+    """Write a generated data table (``arrays``) with the version and definition it was built from, atomically."""
+    import numpy as np
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with atomic_path(path) as tmp:
+        np.savez_compressed(
+            tmp,
+            version=np.array(version),
+            spec_keys=np.array(list(spec)),
+            spec_values=np.array([str(spec[k]) for k in spec]),
+            **arrays,
+        )
+
+
+def load_versioned_npz(path: Path, version: str, spec: dict, names: tuple, what: str, rebuild: str) -> list:
+    """The float64 arrays ``names`` of a generated data table, refused unless it was built from this code's
+    ``version`` and ``spec``; ``what`` names the table and ``rebuild`` the command that rebuilds it."""
+    import numpy as np
+
+    from wpfts.errors import InputError
+
+    try:
+        with np.load(path) as f:
+            found = str(f["version"])
+            found_spec = {str(k): str(v) for k, v in zip(f["spec_keys"], f["spec_values"])}
+            arrays = [np.ascontiguousarray(f[n], dtype=np.float64) for n in names]
+    except (OSError, KeyError, ValueError) as e:
+        raise InputError(f"{what} '{path}': cannot be read ({e}); rebuild it with '{rebuild}'") from e
+    expected = {k: str(v) for k, v in spec.items()}
+    if found != version or found_spec != expected:
+        raise InputError(
+            f"{what} '{path}': version {found!r} with definition {found_spec} does not match the generator's "
+            f"{version!r} {expected}; rebuild it with '{rebuild}'"
+        )
+    return arrays
+
+
+def build_table_cli(argv, prog: str, description: str, default: Path, build, write, nodes) -> int:
+    """The command line of a generated data table: ``--out FILE --workers N``; ``build(workers=N)`` makes the
+    table, ``write(table, path)`` writes it, ``nodes(table)`` counts its nodes for the message."""
+    import argparse
+    import time
+
+    ap = argparse.ArgumentParser(prog=prog, description=description)
+    ap.add_argument("--out", default=str(default), help=f"output .npz [{default}]")
+    ap.add_argument("--workers", type=int, default=1, help="processes [1]")
+    args = ap.parse_args(argv)
+    t0 = time.perf_counter()
+    table = build(workers=args.workers)
+    write(table, Path(args.out))
+    print(f"{args.out}: {nodes(table)} nodes in {time.perf_counter() - t0:.0f} s")
+    return 0

@@ -32,8 +32,7 @@ from pathlib import Path
 import numpy as np
 from numba import njit
 
-from wpfts.errors import InputError
-from wpfts.files import atomic_path
+from wpfts.files import load_versioned_npz, write_versioned_npz
 
 #: version of the table's definition (grid, map, solver); a file of another version is refused
 VERSION = "wpfts-creep-table-2"
@@ -111,39 +110,14 @@ def build_table(spec=SPEC, workers: int = 1, log=print) -> dict:
 
 
 def write_table(table: dict, path: Path = FILE) -> None:
-    spec = table["spec"]
-    with atomic_path(path) as tmp:
-        np.savez_compressed(
-            tmp,
-            version=np.array(table["version"]),
-            values=table["values"],
-            spec_keys=np.array(list(spec)),
-            spec_values=np.array([str(spec[k]) for k in spec]),
-        )
-
-
-def _spec_of(f) -> dict:
-    return {str(k): str(v) for k, v in zip(f["spec_keys"], f["spec_values"])}
+    write_versioned_npz(path, table["version"], table["spec"], {"values": table["values"]})
 
 
 def load_table(path: Path | str = FILE) -> tuple:
     """(values, axes-parameters) of the shipped table, checked against this code's version and definition."""
-    path = Path(path)
-    try:
-        with np.load(path) as f:
-            version = str(f["version"])
-            spec = _spec_of(f)
-            values = np.ascontiguousarray(f["values"])
-    except (OSError, KeyError, ValueError) as e:
-        raise InputError(
-            f"creep table '{path}': cannot be read ({e}); rebuild it with 'python -m wpfts.contact.build_table'"
-        ) from e
-    expected = {k: str(v) for k, v in SPEC.items()}
-    if version != VERSION or spec != expected:
-        raise InputError(
-            f"creep table '{path}': version {version!r} with definition {spec} does not match the "
-            f"generator's {VERSION!r} {expected}; rebuild it with 'python -m wpfts.contact.build_table'"
-        )
+    (values,) = load_versioned_npz(
+        Path(path), VERSION, SPEC, ("values",), "creep table", "python -m wpfts.contact.build_table"
+    )
     lab, th, psi, u = axes()
     par = np.array([lab[0], lab[1] - lab[0], th[1] - th[0], psi[1] - psi[0], u[1] - u[0], SPEC["r0"], 0.0, SPEC["nu"]])
     return values, par

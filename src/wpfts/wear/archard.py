@@ -114,7 +114,7 @@ class WearLaw:
 
     def tables(self) -> tuple:
         """(slip table values, log s̄, parameters, creep table values, parameters) of the exact slip field; small
-        placeholders for FASTSIM's (the kernel does not read them)."""
+        arrays of the same types for FASTSIM's, which the kernel does not read."""
         if self.slip == "fastsim":
             slip = (np.zeros((2, 2, 2, 2, 1, 1)), np.zeros((2, 2, 2, 2)), np.zeros(10))
             return (*slip, np.zeros((4, 2, 2, 2, 3)), np.zeros(8))

@@ -40,7 +40,6 @@ The table is a versioned data file (``data/slip_table.npz``) built by ``python -
 
 from __future__ import annotations
 
-import argparse
 import contextlib
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -49,8 +48,7 @@ from pathlib import Path
 import numpy as np
 from numba import njit
 
-from wpfts.errors import InputError
-from wpfts.files import atomic_path
+from wpfts.files import build_table_cli, load_versioned_npz, write_versioned_npz
 
 #: version of the table's definition; a file of another version is refused
 VERSION = "wpfts-slip-table-3"
@@ -157,17 +155,8 @@ def build_table(spec=SPEC, workers: int = 1, log=print) -> dict:
 
 
 def write_table(table: dict, path: Path = FILE) -> None:
-    spec = table["spec"]
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with atomic_path(path) as tmp:
-        np.savez_compressed(
-            tmp,
-            version=np.array(table["version"]),
-            values=table["values"],
-            log_mean=table["log_mean"],
-            spec_keys=np.array(list(spec)),
-            spec_values=np.array([str(spec[k]) for k in spec]),
-        )
+    arrays = {"values": table["values"], "log_mean": table["log_mean"]}
+    write_versioned_npz(path, table["version"], table["spec"], arrays)
 
 
 _LOADED: dict = {}
@@ -176,32 +165,18 @@ _LOADED: dict = {}
 def load_table(path: Path | str = FILE) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(values, log s̄, parameters) of the shipped slip table, checked against this code's version and definition."""
     path = Path(path)
-    if path in _LOADED:
-        return _LOADED[path]
-    try:
-        with np.load(path) as f:
-            version = str(f["version"])
-            spec = {str(k): str(v) for k, v in zip(f["spec_keys"], f["spec_values"])}
-            values = np.ascontiguousarray(f["values"], dtype=np.float64)
-            log_mean = np.ascontiguousarray(f["log_mean"], dtype=np.float64)
-    except (OSError, KeyError, ValueError) as e:
-        raise InputError(
-            f"slip table '{path}': cannot be read ({e}); rebuild it with 'python -m wpfts.wear.slip_table'"
-        ) from e
-    expected = {k: str(v) for k, v in SPEC.items()}
-    if version != VERSION or spec != expected:
-        raise InputError(
-            f"slip table '{path}': version {version!r} with definition {spec} does not match the generator's "
-            f"{VERSION!r} {expected}; rebuild it with 'python -m wpfts.wear.slip_table'"
+    if path not in _LOADED:
+        values, log_mean = load_versioned_npz(
+            path, VERSION, SPEC, ("values", "log_mean"), "slip table", "python -m wpfts.wear.slip_table"
         )
-    lab, th, psi, lr = axes()
-    lev = np.log(SPEC["level_range"])
-    par = np.array(
-        [lab[0], lab[1] - lab[0], th[1] - th[0], psi[1] - psi[0], lr[0], lr[1] - lr[0], SPEC["nu"], lev[0]]
-        + [(lev[1] - lev[0]) / SPEC["n_level"], SPEC["n_pressure"]]
-    )
-    _LOADED[path] = (values, log_mean, par)
-    return values, log_mean, par
+        lab, th, psi, lr = axes()
+        lev = np.log(SPEC["level_range"])
+        par = np.array(
+            [lab[0], lab[1] - lab[0], th[1] - th[0], psi[1] - psi[0], lr[0], lr[1] - lr[0], SPEC["nu"], lev[0]]
+            + [(lev[1] - lev[0]) / SPEC["n_level"], SPEC["n_pressure"]]
+        )
+        _LOADED[path] = (values, log_mean, par)
+    return _LOADED[path]
 
 
 @njit(cache=True, inline="always")
@@ -286,18 +261,15 @@ def direct_wear(a, b, N, xi, eta, phi, V, mu, G, wmap, hardness, grid=80):
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(
-        prog="python -m wpfts.wear.slip_table", description="Build the exact-theory slip table of the wear kernel."
+    return build_table_cli(
+        argv,
+        "python -m wpfts.wear.slip_table",
+        "Build the exact-theory slip table of the wear kernel.",
+        FILE,
+        build_table,
+        write_table,
+        lambda t: int(np.prod(t["values"].shape[:4])),
     )
-    ap.add_argument("--out", default=str(FILE), help=f"output .npz [{FILE}]")
-    ap.add_argument("--workers", type=int, default=1, help="processes [1]")
-    args = ap.parse_args(argv)
-    t0 = time.perf_counter()
-    table = build_table(workers=args.workers)
-    write_table(table, Path(args.out))
-    n = table["values"].shape[:4]
-    print(f"{args.out}: {int(np.prod(n))} nodes in {time.perf_counter() - t0:.0f} s")
-    return 0
 
 
 if __name__ == "__main__":
