@@ -4,8 +4,9 @@ shorter mileage) needs to go on exactly where it stopped.
 ``checkpoint.npz`` in the loop's output directory, written atomically after every step: the current and the
 saved profiles at full precision, the cumulative depth, the rows, the mileage and the step, the stops of the
 run (its saved mileages and its total) and a fingerprint of everything else the results depend on: the
-package's source files, the wheel, the loop's physical settings (threshold, wheels, smoothing, sampling, wear
-law) and the configuration of the runs (track, irregularities, contact, vehicle, geometry, CCI). A loop
+package's source files and shipped data tables (creep and slip tables), the wheel, the loop's physical
+settings (threshold, wheels, smoothing, sampling, wear law) and the configuration of the runs (track,
+irregularities, contact, vehicle, geometry, CCI). A loop
 whose fingerprint matches goes on from the checkpoint; its mileage may grow (``--km 150000`` after a
 50 000 km run) as long as every stop the checkpoint's run made up to its mileage is a stop of the new run
 and no other: the stops cap the steps, so the continued loop is then the same as one run from 0 km, bit for
@@ -52,11 +53,16 @@ def _jsonable(x):
 
 
 def fingerprint(wheel: Profile, settings: WearSettings, **inputs) -> str:
-    """The hash of what a loop's steps depend on: sources, ``wheel``, the physical ``settings`` and the
-    ``inputs`` of its runs (dicts, arrays and dataclasses such as the irregularities)."""
+    """The hash of what a loop's steps depend on: sources and shipped data tables, ``wheel``, the physical
+    ``settings`` and the ``inputs`` of its runs (dicts, arrays and dataclasses such as the irregularities)."""
     physics = {k: v for k, v in dataclasses.asdict(settings).items() if k not in _EXTENT}
+    package = Path(__file__).resolve().parents[1]
+    tables = hashlib.sha256()  # the generated tables the loop reads (creep and slip tables): a rebuilt one counts
+    for f in sorted(package.glob("*/data/*.npz")):
+        tables.update(f.relative_to(package).as_posix().encode() + b"\0" + f.read_bytes())
     doc = {
-        "sources": source_hash(Path(__file__).resolve().parents[1], marker=None, length=64),
+        "sources": source_hash(package, marker=None, length=64),
+        "tables": tables.hexdigest(),
         "wheel": [wheel.y, wheel.z],
         "settings": physics,
         "inputs": inputs,
