@@ -10,7 +10,7 @@ Kalker's steady rolling, Hertz pressure) and applies the same map to its slips:
 2. ``--run N``: N patches drawn at random (``--seed``) from the contacts of one default track run of S1002
    (every patch in contact stands for the same distance run), the summed Jendel wear both ways.
 
-    .venv/bin/python bench/study_wear_slip.py [--run 150] [--grid 80] [--seed 21] [--alpha A1 A2]
+    .venv/bin/python bench/study_wear_slip.py [--run 150] [--grid 80] [--seed 21] [--alpha A1 A2] [--coverage]
 """
 
 import argparse
@@ -116,7 +116,41 @@ def single_patches(grid):
         )
 
 
-def run_patches(n, grid, seed, alpha=None):
+def table_coverage(c):
+    """Where the run's patches lie in the slip table (normalised creepage R, a/b) and the share of the kernel's
+    wear from those below R_min (Carter's extrapolation) and below R = 0.1, every patch standing for 1 m."""
+    from wpfts.wear.archard import PW_DS, PW_R, wear_kernel
+    from wpfts.wear.slip_table import SPEC
+
+    on = c["N"] > 0
+    a, b, N = (np.asarray(c[k][on], float) for k in ("a", "b", "N"))
+    xi, eta, phi = (np.asarray(c[k][on], float) for k in ("xi", "eta", "spin"))
+    k = G / (MU * 3 * N / (2 * np.pi * a * b))
+    R = k * np.sqrt(xi**2 + eta**2 + (phi * np.sqrt(a * b)) ** 2)
+    rows = np.zeros((R.size, NPW))
+    rows[:, [PW_A, PW_B, PW_N, PW_XI, PW_ETA, PW_PHI, PW_V, PW_MU, PW_DS, PW_R]] = np.column_stack(
+        [a, b, N, xi, eta, phi, np.full(R.size, V), np.full(R.size, MU), np.ones(R.size), np.full(R.size, 0.46)]
+    )
+
+    def volume(mask):
+        out, vol = np.zeros((1, 10)), np.zeros(1)
+        wear_kernel(np.ascontiguousarray(rows[mask]), _TMAT, _WMAP, _TABLES, -1.0, 1.0, out, vol)
+        return vol[0]
+
+    total = volume(np.ones(R.size, bool))
+    pc = np.percentile(R, [1, 10, 50, 90, 99])
+    print(
+        f"\nthe run's {R.size} patches in the slip table: R percentiles 1/10/50/90/99 "
+        f"{' / '.join(f'{v:.3g}' for v in pc)}, a/b {(a / b).min():.3g} … {(a / b).max():.3g} (table "
+        f"{SPEC['ab_range'][0]:g} … {SPEC['ab_range'][1]:g}, R from {SPEC['r_range'][0]:g}); below R = "
+        f"{SPEC['r_range'][0]:g}: {np.mean(R < SPEC['r_range'][0]):.2%} of the patches, "
+        f"{volume(R < SPEC['r_range'][0]) / total:.2%} of the wear; below R = 0.1: {np.mean(R < 0.1):.1%}, "
+        f"{volume(R < 0.1) / total:.1%}"
+    )
+
+
+def default_run(alpha=None):
+    """(contact channels of one default track run of S1002 or of its RSFT candidate α, the wheel's name)."""
     from wpfts.geometry.layout import track_params
     from wpfts.profiles import wheel_profile
     from wpfts.track.irregularities import configured_irregularities
@@ -134,7 +168,12 @@ def run_patches(n, grid, seed, alpha=None):
         wheel = rsft(wheel, *alpha, step=1e-4, name=f"S1002 RSFT {alpha[0]:g}, {alpha[1]:g}")
     sim = prepare_track_run(wheel, track_params(cfg), tc, irr, cfg["contact"], cfg["vehicle"], cfg["geometry"])
     r = sim.run().stored()
-    c = {k: np.asarray(r[f"contact/{k}"]) for k in ("N", "a", "b", "xi", "eta", "spin")}
+    return {k: np.asarray(r[f"contact/{k}"]) for k in ("N", "a", "b", "xi", "eta", "spin")}, wheel.name
+
+
+def run_patches(n, grid, seed, alpha=None):
+    c, name = default_run(alpha)
+    table_coverage(c)
     idx = np.argwhere(c["N"] > 0)
     pick = idx[np.random.default_rng(seed).choice(len(idx), size=n, replace=False)]
     t0 = time.perf_counter()
@@ -150,7 +189,7 @@ def run_patches(n, grid, seed, alpha=None):
         tot_f += fastsim_wear(*args)[0]
         per.append((e, t, abs(ce - ct) / args[1]))
     print(
-        f"\n{n} patches drawn from the {len(idx)} in contact of {wheel.name}'s default track run "
+        f"\n{n} patches drawn from the {len(idx)} in contact of {name}'s default track run "
         f"(all wheels; seed {seed}): "
         f"summed Jendel wear {tot_e * 1e12:.4g} mm³/km from the exact theory's slips against {tot_f * 1e12:.4g} from "
         f"FASTSIM's cells, ratio {tot_f / tot_e:.2f} ({time.perf_counter() - t0:.0f} s)"
@@ -171,7 +210,11 @@ if __name__ == "__main__":
     ap.add_argument("--grid", type=int, default=80, help="exact theory's elements each way")
     ap.add_argument("--seed", type=int, default=21, help="of the patches drawn")
     ap.add_argument("--alpha", type=float, nargs=2, help="run an RSFT candidate of S1002 instead (α1 α2)")
+    ap.add_argument("--coverage", action="store_true", help="only where the run's patches lie in the slip table")
     args = ap.parse_args()
+    if args.coverage:
+        table_coverage(default_run(args.alpha)[0])
+        raise SystemExit(0)
     single_patches(args.grid)
     if args.run:
         run_patches(args.run, args.grid, args.seed, args.alpha)
