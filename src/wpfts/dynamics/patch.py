@@ -75,17 +75,19 @@ def patch_geometry(ctab, i, tt, side, slot, ct_dy):
 @njit(cache=True, inline="always")
 def normal_force(ctab, damping, at, delta, deltad):
     """Normal force of a patch at table position ``at`` = (i, tt, side, slot) with penetration ``delta``
-    (> 0) and its rate: K_H δ^1.5 (1 + α δ̇) (may be ≤ 0 when the patch separates fast)."""
+    (> 0) and its rate: K_H δ^1.5 (1 + α δ̇) (may be ≤ 0 when the patch separates fast). δ^1.5 as δ√δ:
+    a square root is one instruction, ``pow`` a library call (the two differ in the last bit)."""
     i, tt, side, slot = at
     KH = table_value(ctab, i, tt, side, slot, CT_KH)
-    return KH * delta**1.5 * (1.0 + damping * deltad)
+    return KH * (delta * np.sqrt(delta)) * (1.0 + damping * deltad)
 
 
 @njit(cache=True, inline="always")
 def semi_axes(ctab, at, N):
-    """Hertz semi-axes (a along the rolling direction, b) of a patch carrying N at table position ``at``."""
+    """Hertz semi-axes (a along the rolling direction, b) of a patch carrying N at table position ``at``
+    (N^(1/3) by ``cbrt``, cheaper than ``pow``)."""
     i, tt, side, slot = at
-    c3 = N ** (1.0 / 3.0)
+    c3 = np.cbrt(N)
     return c3 * table_value(ctab, i, tt, side, slot, CT_A1), c3 * table_value(ctab, i, tt, side, slot, CT_B1)
 
 

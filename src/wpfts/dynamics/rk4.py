@@ -12,6 +12,11 @@ allocates nothing, so counting the references of the model's arrays (an atomic a
 an array is taken from a named tuple or handed to a function) buys nothing and cost 13 % of the rigid
 right-hand side (BENCHMARKS.md, 2026-12-18). A right-hand side that allocates does not compile; its arrays
 belong to the caller, which holds them for the whole integration.
+
+The right-hand side and the driver use numpy's error model (``error_model="numpy"``): a float division by
+zero gives inf or NaN instead of raising, which the driver's finiteness check turns into DIVERGED. With
+Python's error model every division carries a test and a branch to the exception; dropping them changed no
+bit of a 3 km run and cut the rigid right-hand side by about 15 % (BENCHMARKS.md, 2026-12-20).
 """
 
 from __future__ import annotations
@@ -36,7 +41,8 @@ def model_rhs(t, x, dx, model, scratch, rec, record):
     raise TypeError("model_rhs is called inside the compiled driver only; call the model's own rhs from Python")
 
 
-@overload(model_rhs, jit_options={"_nrt": False})  # allocation-free: no reference counts (module text)
+#: allocation-free: no reference counts; no division checks (module text)
+@overload(model_rhs, jit_options={"_nrt": False, "error_model": "numpy"})
 def _model_rhs(t, x, dx, model, scratch, rec, record):
     impl = _RHS.get(getattr(model, "instance_class", None))
     if impl is None:
@@ -45,7 +51,7 @@ def _model_rhs(t, x, dx, model, scratch, rec, record):
     return impl.py_func
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def integrate(x, t0, n_steps, dt, rec_every, rec, model, scratch):
     """RK4 with step dt from time t0 for n_steps steps, state x advanced in place; the state of every
     ``rec_every``-th step (starting with the first) is recorded into rec[j]. Returns (status, steps done,
