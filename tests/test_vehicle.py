@@ -274,6 +274,18 @@ def test_objectives_independent_of_the_default_step(model, wrt):
     assert np.all(np.abs(a / b - 1) < 0.005)
 
 
+def test_run_does_not_depend_on_its_chunks(model, wrt):
+    """A run integrated in chunks of 0.05 s, 1 s (the CLI's and the wear loop's default) or 10 s (the
+    workflow's) gives the same records bit for bit: step k is at time k·dt, not at an accumulated sum."""
+    lay = design_layout(
+        [{"radius_m": 5000.0, "transition_m": 100.0, "circular_m": 100.0, "superelevation_mm": 120.0}], 50.0
+    )
+    irr = synthesise("tbt3352", lay.length, 0.25, (2.0, 200.0), seed=5)
+    recs = [Simulation(model, wrt, track_arrays(lay, irr), V200).run(chunk_s=c).rec for c in (0.05, 1.0, 10.0)]
+    assert recs[0].shape[0] > 1000
+    assert all(np.array_equal(recs[0], r) for r in recs[1:])
+
+
 def test_flange_contact_results_independent_of_the_finer_step(model, wrt):
     """A tight curve in cant deficiency (R 2500 m, 60 mm at 200 km/h: flange contact) needs the finer step
     (docs/model.md §15): with the default (tabulated exact) creep law 0.125 ms and half of it agree within

@@ -52,10 +52,12 @@ def _model_rhs(t, x, dx, model, scratch, rec, record):
 
 
 @njit(cache=True, error_model="numpy")
-def integrate(x, t0, n_steps, dt, rec_every, rec, model, scratch):
-    """RK4 with step dt from time t0 for n_steps steps, state x advanced in place; the state of every
-    ``rec_every``-th step (starting with the first) is recorded into rec[j]. Returns (status, steps done,
-    records made); a non-OK status of any stage, or a non-finite state, ends the integration."""
+def integrate(x, k0, n_steps, dt, rec_every, rec, model, scratch):
+    """RK4 with step dt for n_steps steps from step k0 of the run (time k0·dt), state x advanced in place; the
+    state of every ``rec_every``-th step of this call (starting with its first) is recorded into rec[j].
+    Returns (status, steps done, records made); a non-OK status of any stage, or a non-finite state, ends the
+    integration. Step k is at time k·dt, whatever the chunks a run is integrated in: a run's numbers do not
+    depend on how often its caller looks at it (an accumulated t0 + step·dt moved the last bits)."""
     n = x.size
     k1 = np.empty(n)
     k2 = np.empty(n)
@@ -65,7 +67,7 @@ def integrate(x, t0, n_steps, dt, rec_every, rec, model, scratch):
     dummy = np.empty(1)
     j = 0
     for step in range(n_steps):
-        t = t0 + step * dt
+        t = (k0 + step) * dt
         if step % rec_every == 0:
             st = model_rhs(t, x, k1, model, scratch, rec[j], True)
             j += 1

@@ -223,8 +223,13 @@ class RigidFlexibleRun:
         self.layout = K.flex_state(model.nb, model.nw, f.size, tv.n, tl.n)
         self.n_state = self.layout.size
         self.state = np.zeros(self.n_state)
-        self.t = 0.0
+        self.steps = 0  # RK4 steps since the start: the time is steps · dt (rk4.integrate)
         self._static()
+
+    @property
+    def t(self) -> float:
+        """Time since the start, s."""
+        return self.steps * self.rd.dt
 
     def derivative(self, x=None, t=0.0, record=False):
         x = self.state if x is None else x
@@ -292,11 +297,11 @@ class RigidFlexibleRun:
         while done < n_total:
             n = min(chunk, n_total - done)
             status, steps, made = rk4.integrate(
-                self.state, self.t, n, rd.dt, rd.record_every, rec[j:], self.arrays, self.scratch
+                self.state, self.steps, n, rd.dt, rd.record_every, rec[j:], self.arrays, self.scratch
             )
             j += made
             done += steps
-            self.t += steps * rd.dt
+            self.steps += steps
             if status != K.OK:
                 break
             if log is not None:

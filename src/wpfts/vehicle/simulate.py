@@ -370,7 +370,7 @@ class Simulation:
         self.creep_rate = creep_rate_coefficient(model, wrt, self.settings)
         self.state = np.zeros(2 * model.nb * K.NQ)
         self.compile_s = 0.0  # wall time of the last run's kernel warm-up (compilation or cache load)
-        self.t = 0.0
+        self.steps = 0  # RK4 steps since the time origin: the time is steps · dt (rk4.integrate)
         self.rec_every = max(1, int(round(1.0 / (self.settings.output_hz * self.settings.dt))))
         self._settle()
 
@@ -395,6 +395,11 @@ class Simulation:
         self.bodies[self.model.ws, K.B_APPROACH] = x1
 
     @property
+    def t(self) -> float:
+        """Time since the origin (the start, or the last :meth:`rebase`), s."""
+        return self.steps * self.settings.dt
+
+    @property
     def record_size(self) -> int:
         return K.rigid_record(self.model.nb, self.model.nw, self.model.floor.shape[0]).size
 
@@ -413,7 +418,7 @@ class Simulation:
         self.available -= s_now - self.par[K.P_S0]
         self.par[K.P_S0], self.par[K.P_V0], self.par[K.P_ACC] = s_now, speed, accel
         self.s_start = float(s_now)
-        self.t = 0.0
+        self.steps = 0
 
     def _check_step(self, v_lowest: float) -> None:
         """Refuse a run whose lowest speed makes the fixed step too large for the creep forces."""
@@ -469,11 +474,11 @@ class Simulation:
         while done < n_total:
             n = min(chunk, n_total - done)
             status, steps, made = rk4.integrate(
-                self.state, self.t, n, st_.dt, rec_every, rec[j:], self.arrays, self.work
+                self.state, self.steps, n, st_.dt, rec_every, rec[j:], self.arrays, self.work
             )
             j += made
             done += steps
-            self.t += steps * st_.dt
+            self.steps += steps
             if status != K.OK:
                 break
             if stop is not None:
@@ -503,7 +508,7 @@ class Simulation:
         steps. Returns its wall time, s (microseconds when this process has it already), so that the run's wall
         time and real-time factor are the integration's alone."""
         t0 = time.perf_counter()
-        rk4.integrate(self.state.copy(), self.t, 0, self.settings.dt, self.rec_every, rec, self.arrays, self.work)
+        rk4.integrate(self.state.copy(), self.steps, 0, self.settings.dt, self.rec_every, rec, self.arrays, self.work)
         return time.perf_counter() - t0
 
     def _result(self, rec, wall, status, reason):
