@@ -391,6 +391,7 @@ def _cmd_evaluate(args) -> int:
     from wpfts.files import atomic_path
     from wpfts.geometry.contact import lateral_grid
     from wpfts.geometry.layout import track_geometry
+    from wpfts.tables import as_in_csv
 
     out = Path(args.out)
     if out.suffix.lower() != ".json":
@@ -406,7 +407,7 @@ def _cmd_evaluate(args) -> int:
     status = res.status
     extra = {}
     if res.status == "ok":
-        run = res.stored()
+        run = res.stored(as_written=True)  # the file's precision, as the workflow computes them
         tr = track_row(
             run, sim.model.wheel_load, include_spin=cfg["objectives"]["wear_include_spin"], name=f"{wheel.name} run"
         )
@@ -416,7 +417,8 @@ def _cmd_evaluate(args) -> int:
         table = track_geometry(wheel, **cfg["track_params"]).table(
             y=lateral_grid(g["range_mm"], g["step_mm"]), roll=g["roll"]
         )
-        centres, dens, _ = displacement_distribution(run)
+        # the distribution as the workflow's CCI reads it from its CSV file
+        centres, dens = (as_in_csv(v) for v in displacement_distribution(run)[:2])
         crow = cci_row(
             table.y * 1e3, table["s_right"] * 1e3, (centres, dens), sigma_mm=c["sigma_mm"], window_mm=c["window_mm"]
         )

@@ -74,6 +74,12 @@ def _csv_field(column: np.ndarray) -> np.ndarray:
     raise TypeError(f"write_csv_table: a column of dtype {column.dtype} (numbers only; pass a DataFrame)")
 
 
+def as_in_csv(column) -> np.ndarray:
+    """A float column as :func:`write_csv_table` writes it and :func:`read_csv_columns` reads it back (10
+    significant digits): for a number computed from a table that another job reads from its CSV file."""
+    return np.char.mod(FLOAT_FORMAT, np.asarray(column, float)).astype(float)
+
+
 def _csv_lines(columns: dict) -> list[str]:
     arrays = {k: np.asarray(v) for k, v in columns.items()}
     lengths = {k: a.shape for k, a in arrays.items()}
