@@ -16,7 +16,8 @@ belong to the caller, which holds them for the whole integration.
 The right-hand side and the driver use numpy's error model (``error_model="numpy"``): a float division by
 zero gives inf or NaN instead of raising, which the driver's finiteness check turns into DIVERGED. With
 Python's error model every division carries a test and a branch to the exception; dropping them changed no
-bit of a 3 km run and cut the rigid right-hand side by about 15 % (BENCHMARKS.md, 2026-12-20).
+bit of a 3 km run and saved roughly a tenth of the rigid run (a noisy machine: whole 4 km bench process 0.92
+paired; BENCHMARKS.md, 2026-12-20).
 """
 
 from __future__ import annotations
