@@ -279,3 +279,35 @@ def test_axle_height_at_centre(s1002_60e1):
     rail = place_rail(rail_profile("60E1"), "1:40", 1.435)
     z_contact = rail.z_at(t["Y_right"][j])
     assert t["z"][j] == pytest.approx(z_contact - t["r_right"][j] * np.cos(t["roll"][j]), abs=1e-7)
+
+
+def _klingel_half_orbit(y, dr, amplitude, e0r0=0.75 * 0.46):
+    """Integrate the kinematic equation y'' = −Δr(y)/(2 e0 r0) from rest at y = +ŷ to the next turning
+    point: (that turning point, the distance travelled), the exact reference for Annex B."""
+    from scipy.integrate import solve_ivp
+
+    def rhs(s, u):
+        return [u[1], -np.interp(u[0], y, dr) / (2 * e0r0)]
+
+    turn = lambda s, u: u[1]  # noqa: E731
+    turn.terminal, turn.direction = True, 1
+    sol = solve_ivp(rhs, (0, 500.0), [amplitude, 0.0], events=turn, rtol=1e-11, atol=1e-14, max_step=0.5)
+    return sol.y_events[0][0][0], sol.t_events[0][0]
+
+
+def test_annex_b_is_undefined_where_the_wheelset_turns_back_early():
+    # a hollow-worn tread: Δr of a cone with an odd dip at 1.5…2.9 mm. At some amplitudes the two ends balance
+    # (S(−ŷ) = S(ŷ)) while the wheelset, released at ŷ, turns back before −ŷ: there is no orbit of that
+    # amplitude and Annex B must say undefined (it used to return about 1e-294). Where the wheelset does run
+    # through, the Annex B value equals that of the integrated kinematic equation (0.2 % tolerance).
+    y = np.linspace(-10e-3, 10e-3, 2001)
+    dr = 0.2 * y - 0.6e-3 * np.sign(y) * np.clip(1 - ((np.abs(y) - 2.2e-3) / 0.7e-3) ** 2, 0, None)
+    e0r0 = 0.75 * 0.46
+    for A in np.array([1.0, 2.0, 2.5, 3.0, 4.0, 5.0]) * 1e-3:
+        c = annex_b(y, dr, [A])[0]
+        end, half = _klingel_half_orbit(y, dr, A, e0r0)
+        if abs(end + A) > 1e-6:
+            assert np.isnan(c), (A, end, c)
+        else:
+            assert c == pytest.approx(4 * np.pi**2 * e0r0 / (2 * half) ** 2, rel=2e-3), A
+    assert np.isnan(annex_b(y, dr, [2e-3])[0]) and np.isfinite(annex_b(y, dr, [3e-3])[0])

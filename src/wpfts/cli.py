@@ -155,11 +155,12 @@ def _cmd_conicity(args) -> int:
     geo = _geometry(args)
     t = geo.table(y=_range_mm(args), roll=not args.no_roll)
     amp = np.round(np.arange(2, 15) * 0.5, 3)
+    finite = lambda v: float(v) if np.isfinite(v) else None  # noqa: E731 (JSON has no NaN: undefined is null)
     out = {"amplitude_mm": amp.tolist()}
     for name, fn in METHODS.items():
-        out[name] = [None if not np.isfinite(v) else float(v) for v in fn(t.y, t["dr"], amp * 1e-3)]
-    out["nominal_3mm"] = nominal_conicity(t.y, t["dr"])
-    out["nonlinearity_parameter_per_mm"] = nonlinearity_parameter(t.y, t["dr"]) * 1e-3
+        out[name] = [finite(v) for v in fn(t.y, t["dr"], amp * 1e-3)]
+    out["nominal_3mm"] = finite(nominal_conicity(t.y, t["dr"]))
+    out["nonlinearity_parameter_per_mm"] = finite(nonlinearity_parameter(t.y, t["dr"]) * 1e-3)
     if args.json:
         print(json.dumps(out))
         return 0
@@ -171,9 +172,11 @@ def _cmd_conicity(args) -> int:
     fmt = lambda v: f"{v:9.4f}" if v is not None else f"{'-':>9}"  # noqa: E731
     for k, a in enumerate(amp):
         print(f"{a:12.1f} {fmt(out['annex_b'][k])} {fmt(out['harmonic'][k])} {fmt(out['regression'][k]):>10}")
+    und = "undefined (no Annex B orbit)"
+    nom, npar = out["nominal_3mm"], out["nonlinearity_parameter_per_mm"]
     print(
-        f"nominal (3 mm): {out['nominal_3mm']:.4f}; nonlinearity parameter: "
-        f"{out['nonlinearity_parameter_per_mm']:.4f} 1/mm"
+        f"nominal (3 mm): {und if nom is None else f'{nom:.4f}'}; nonlinearity parameter: "
+        f"{und if npar is None else f'{npar:.4f} 1/mm'}"
     )
     return 0
 

@@ -63,6 +63,21 @@ def _check(y, dr):
     return y, dr
 
 
+def _balance(P: _Primitive, a: float, amplitude: float) -> tuple[np.ndarray, float]:
+    """C − S(y) = S(a) − S(y) at the quadrature points of the orbit from ``a`` to ``a + 2·amplitude``, where
+    :func:`annex_b` evaluates 1/ψ, and the rounding level of S (values within it are zero)."""
+    v = a + amplitude * (1.0 + np.sin(0.5 * np.pi * _GL_X))
+    return P(a) - P(v), 1e-12 * float(np.abs(P.S).max())
+
+
+def _runs_through(P: _Primitive, a: float, amplitude: float) -> bool:
+    """Whether the wheelset released at ``a`` reaches ``a + 2·amplitude``: C − S(y) nowhere below zero in
+    between. Where Δr has a dip (a hollow-worn tread) the two ends can balance, S(a) = S(a + 2ŷ), while ψ²
+    turns negative in between: the wheelset turns back early, and there is no orbit of that amplitude."""
+    cs, tol = _balance(P, a, amplitude)
+    return bool(cs.min() >= -tol)
+
+
 def annex_b_orbit(y, dr, amplitude):
     """Turning points (y_min, y_max) of the kinematic orbit of amplitude ŷ (m), or None if there is none
     inside the tabulated range."""
@@ -77,8 +92,9 @@ def annex_b_orbit(y, dr, amplitude):
     roots = []
     for k in np.flatnonzero(np.sign(fg[:-1]) * np.sign(fg[1:]) <= 0):
         a = grid[k] if fg[k] == 0 else brentq(f, grid[k], grid[k + 1], xtol=1e-15)
-        # a real orbit: Δr < 0 at its left turning point, > 0 at the right one (restoring)
-        if P.dr_at(a) <= 0 <= P.dr_at(a + 2 * amplitude):
+        # a real orbit: Δr < 0 at its left turning point, > 0 at the right one (restoring), and the wheelset
+        # moves all the way between them: C − S(y) >= 0 inside, or it would turn back before the other end
+        if P.dr_at(a) <= 0 <= P.dr_at(a + 2 * amplitude) and _runs_through(P, a, amplitude):
             roots.append(a)
     if not roots:
         return None
@@ -87,7 +103,9 @@ def annex_b_orbit(y, dr, amplitude):
 
 
 def annex_b(y, dr, amplitudes) -> np.ndarray:
-    """EN 15302 Annex B equivalent conicity at each amplitude (m); NaN where no orbit fits the table."""
+    """EN 15302 Annex B equivalent conicity at each amplitude (m); NaN where no orbit of that amplitude fits
+    the table or exists (the wheelset released at one end turns back before the other), 0 where ψ = 0
+    inside the orbit (no restoring over a band: infinite wavelength)."""
     y, dr = _check(y, dr)
     P = _Primitive(y, dr)
     out = []
@@ -96,10 +114,13 @@ def annex_b(y, dr, amplitudes) -> np.ndarray:
         if orb is None or not A > 0:
             out.append(np.nan)
             continue
-        yc = 0.5 * (orb[0] + orb[1])
         th = 0.5 * np.pi * _GL_X
-        v = yc + A * np.sin(th)
-        c_minus_s = P(orb[0]) - P(v)
+        c_minus_s, tol = _balance(P, orb[0], A)
+        if np.any(c_minus_s[np.abs(_GL_X) < 0.9] <= tol):
+            # ψ = 0 inside the orbit (Δr = 0 over a band, EN 15302 case E4): the wheelset drifts without
+            # restoring, the wavelength is infinite and the conicity zero
+            out.append(0.0)
+            continue
         with np.errstate(invalid="ignore", divide="ignore"):
             integrand = A * np.cos(th) / np.sqrt(np.maximum(c_minus_s, 1e-300))
         lam = 2.0 * 0.5 * np.pi * np.sum(_GL_W * integrand)  # λ/sqrt(e0 r0)
