@@ -106,9 +106,9 @@ def test_run(tmp_path_factory):
 def test_evaluate_gives_the_workflows_numbers(test_run):
     """``wpfts evaluate`` of the baseline's profile file on the run's config gives the objective table's
     numbers bit for bit: the same models, the run's channels at the file's precision, the distribution as
-    the CCI job reads it from its CSV, and integration times that do not depend on the chunks. RD to 1e-12:
-    measured 7e-16 apart (the rail modes come from LAPACK, which Snakemake's job runs with one thread and the
-    CLI with the machine's; not confirmed as the cause)."""
+    the CCI job reads it from its CSV, integration times that do not depend on the chunks, and wheelset and
+    rail modes computed with one BLAS thread whatever the process has (Snakemake's job has one, the CLI the
+    machine's; the wheelset's canonical basis on two threads had put RD 7e-16 apart)."""
     wd, cfg = test_run
     res = wd / "results" / "test"
     out = wd / "evaluate_baseline.json"
@@ -120,9 +120,8 @@ def test_evaluate_gives_the_workflows_numbers(test_run):
     assert r.returncode == 0, r.stdout + r.stderr
     got = json.loads(out.read_text())["objectives"]
     row = pd.read_parquet(res / "objectives" / "table.parquet").set_index("sid").loc[-1]
-    differ = {k: (got[k], float(row[k])) for k in got if got[k] != float(row[k]) and k != "RD"}
+    differ = {k: (got[k], float(row[k])) for k in got if got[k] != float(row[k])}
     assert not differ, differ
-    assert got["RD"] == pytest.approx(float(row["RD"]), rel=1e-12)
 
 
 def test_run_outputs(test_run):

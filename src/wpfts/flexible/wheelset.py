@@ -36,9 +36,11 @@ class WheelsetFE:
 
     def modes(self, f_max: float = 1280.0, f_rigid: float = 1.0):
         """Elastic normal modes below f_max (Hz): (frequencies Hz, mass-normalised shapes (ndof, n))."""
-        with threadpool_limits(limits=1, user_api="blas"):  # bitwise reproducible (see flexible.track)
+        # one BLAS thread for the eigensolver and the products of the canonical basis alike: bitwise reproducible
+        # (see flexible.track; the products alone moved the shapes by 8e-17 between one and two threads)
+        with threadpool_limits(limits=1, user_api="blas"):
             w2, V = eigh(self.K, self.M)
-        V = canonical_modes(w2, V, self.M)
+            V = canonical_modes(w2, V, self.M)
         f = np.sqrt(np.clip(w2, 0, None)) / (2 * np.pi)
         keep = (f > f_rigid) & (f < f_max)
         return f[keep], V[:, keep]
