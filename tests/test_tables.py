@@ -90,3 +90,43 @@ def test_csv_columns_must_be_numbers_of_one_length(tmp_path):
     with pytest.raises(TypeError, match="numbers only"):
         write_csv_table({"a": np.array(["x", "y"])}, tmp_path / "x.csv")
     assert list(tmp_path.iterdir()) == []  # nothing written, no temporary file left
+
+
+@pytest.mark.parametrize(
+    "values",
+    [
+        [True, np.bool_(False)],
+        [3, np.int64(-4), 2**62],
+        [281.07, np.float64(0.0579), float("nan"), -0.0, np.inf],
+        [float("nan")],
+        ["ok", "", "derailed: |y| > 15 mm é"],
+    ],
+)
+def test_plain_columns_are_pyarrows_own(values):
+    """The columns built from buffers (so that a simulation job does not import pandas) equal pyarrow's own
+    inference from the values, NaN stored as null."""
+    import pyarrow as pa
+
+    from wpfts.tables import _plain_column
+
+    kind = pa.array(values).type
+    kind = pa.large_string() if kind == pa.string() else kind
+    want = pa.array(values, type=kind, from_pandas=True)
+    got = _plain_column(values)
+    assert got.type == want.type and got.null_count == want.null_count
+    assert got.equals(want)
+
+
+def test_writing_a_row_does_not_import_pandas(tmp_path):
+    """pyarrow's ``pa.array`` imports pandas (about 0.4 s) to ask whether a list is a pandas object; the
+    simulation jobs' one-row tables are built without it."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys; from wpfts.tables import write_parquet; "
+        f"write_parquet([{{'pid': 's1', 'v_cr': 281.07, 'RD': float('nan'), 'steps': 3, 'ok': True}}], "
+        f"{str(tmp_path / 'r.parquet')!r}, {{'v_cr': 'km/h'}}); print('pandas' in sys.modules)"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "False"

@@ -30,15 +30,41 @@ def _table_from_rows(rows: list[dict]) -> pa.Table:
     for i, r in enumerate(rows):
         if list(r) != names:
             raise ValueError(f"write_parquet: row {i} has columns {list(r)}, row 0 has {names}")
-    columns = {}
+    columns = []
     for k in names:
         values = [r[k] for r in rows]
-        # the type from the values first: a lone NaN is a float64 column with a null, not a column of nulls;
-        # text as large_string, as from_pandas stores an object column
-        kind = pa.array(values).type
-        kind = pa.large_string() if kind == pa.string() else kind
-        columns[k] = pa.array(values, type=kind, from_pandas=True)
-    return pa.table(columns)
+        column = _plain_column(values)
+        if column is None:
+            # the type from the values first: a lone NaN is a float64 column with a null, not a column of
+            # nulls; text as large_string, as from_pandas stores an object column
+            kind = pa.array(values).type
+            kind = pa.large_string() if kind == pa.string() else kind
+            column = pa.array(values, type=kind, from_pandas=True)
+        columns.append(column)
+    return pa.Table.from_arrays(columns, names=names)
+
+
+def _plain_column(values: list) -> pa.Array | None:
+    """The column of ``values`` built from its buffers when they are all of one plain kind (flags; Python or
+    int64 integers; Python or float64 numbers, NaN as null; text), as ``pa.array`` infers and stores them;
+    None for any other mix. Why: ``pa.array`` on a list imports pandas to ask whether it is a pandas object,
+    about 0.4 s of every simulation job that writes its row."""
+    n = len(values)
+    if all(isinstance(v, (bool, np.bool_)) for v in values):
+        bits = np.packbits(np.array(values, dtype=bool), bitorder="little")
+        return pa.Array.from_buffers(pa.bool_(), n, [None, pa.py_buffer(bits)])
+    if all(type(v) in (int, np.int64) for v in values) and all(-(2**63) <= v < 2**63 for v in values):
+        return pa.Array.from_buffers(pa.int64(), n, [None, pa.py_buffer(np.array(values, dtype=np.int64))])
+    if all(type(v) in (float, np.float64) for v in values):
+        data = np.array(values, dtype=np.float64)
+        null = np.isnan(data)
+        valid = pa.py_buffer(np.packbits(~null, bitorder="little")) if null.any() else None
+        return pa.Array.from_buffers(pa.float64(), n, [valid, pa.py_buffer(data)], null_count=int(null.sum()))
+    if all(type(v) is str for v in values):
+        text = [v.encode() for v in values]
+        offsets = np.concatenate(([0], np.cumsum([len(t) for t in text]))).astype(np.int64)
+        return pa.Array.from_buffers(pa.large_string(), n, [None, pa.py_buffer(offsets), pa.py_buffer(b"".join(text))])
+    return None
 
 
 def write_parquet(rows, path: str | os.PathLike, units: dict[str, str]) -> None:
