@@ -42,3 +42,26 @@ def test_the_cache_key_follows_the_numba_sources_only(tmp_path):
     assert source_hash(tmp_path) == h0  # a change outside compiled code keeps the cache
     (tmp_path / "kernel.py").write_text("from numba import njit\n# edited\n")
     assert source_hash(tmp_path) != h0  # any change to a numba source starts a fresh one
+
+
+def test_the_first_run_notice_looks_in_the_cache_directory(tmp_path):
+    """The CLI's "numba compiles the kernels now" notice appears only when the cache of these sources is empty
+    (it looked beside the modules, where the cache never is, so it showed on every run)."""
+    import os
+    from pathlib import Path
+
+    import wpfts
+
+    code = "from wpfts.cli import _numba_cache_present; print(_numba_cache_present())"
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
+    env["WPFTS_NUMBA_CACHE"] = str(tmp_path)
+
+    def present():
+        p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True)
+        return p.stdout.strip()
+
+    assert present() == "False"
+    cache = tmp_path / f"{wpfts.__version__}-{source_hash(Path(wpfts.__file__).parent)}"
+    cache.mkdir()
+    (cache / "kernel.integrate-55.py311.nbi").write_bytes(b"")
+    assert present() == "True"

@@ -35,12 +35,15 @@ class Progress:
 
 
 def _numba_cache_present() -> bool:
-    """Whether numba's on-disk cache of this package's kernels exists (index files beside the modules)."""
+    """Whether numba's on-disk cache of this package's kernels exists: index files in the cache directory of
+    these sources (``wpfts._numba_cache``), or in the user's ``NUMBA_CACHE_DIR``, else beside the modules."""
+    import os
     from pathlib import Path
 
     import wpfts
 
-    return any(Path(wpfts.__file__).parent.rglob("*.nbi"))
+    where = wpfts.NUMBA_CACHE or os.environ.get("NUMBA_CACHE_DIR") or Path(wpfts.__file__).parent
+    return Path(where).is_dir() and any(Path(where).rglob("*.nbi"))
 
 
 def _rtf(res) -> str:
