@@ -63,18 +63,18 @@ def _check(y, dr):
     return y, dr
 
 
-def _balance(P: _Primitive, a: float, amplitude: float) -> tuple[np.ndarray, float]:
-    """C − S(y) = S(a) − S(y) at the quadrature points of the orbit from ``a`` to ``a + 2·amplitude``, where
-    :func:`annex_b` evaluates 1/ψ, and the rounding level of S (values within it are zero)."""
-    v = a + amplitude * (1.0 + np.sin(0.5 * np.pi * _GL_X))
-    return P(a) - P(v), 1e-12 * float(np.abs(P.S).max())
+def _balance(P: _Primitive, y_min: float, y_max: float, amplitude: float) -> tuple[np.ndarray, float]:
+    """C − S(y) = S(y_min) − S(y) at the quadrature points y = y_c + ŷ sin θ of the orbit between the turning
+    points, where :func:`annex_b` evaluates 1/ψ, and the rounding level of S (values within it are zero)."""
+    yc = 0.5 * (y_min + y_max)
+    return P(y_min) - P(yc + amplitude * np.sin(0.5 * np.pi * _GL_X)), 1e-12 * float(np.abs(P.S).max())
 
 
-def _runs_through(P: _Primitive, a: float, amplitude: float) -> bool:
-    """Whether the wheelset released at ``a`` reaches ``a + 2·amplitude``: C − S(y) nowhere below zero in
-    between. Where Δr has a dip (a hollow-worn tread) the two ends can balance, S(a) = S(a + 2ŷ), while ψ²
-    turns negative in between: the wheelset turns back early, and there is no orbit of that amplitude."""
-    cs, tol = _balance(P, a, amplitude)
+def _runs_through(P: _Primitive, y_min: float, y_max: float, amplitude: float) -> bool:
+    """Whether the wheelset released at ``y_min`` reaches ``y_max``: C − S(y) nowhere below zero in between.
+    Where Δr has a dip (a hollow-worn tread) the two ends can balance, S(y_min) = S(y_max), while ψ² turns
+    negative in between: the wheelset turns back early, and there is no orbit of that amplitude."""
+    cs, tol = _balance(P, y_min, y_max, amplitude)
     return bool(cs.min() >= -tol)
 
 
@@ -94,7 +94,7 @@ def annex_b_orbit(y, dr, amplitude):
         a = grid[k] if fg[k] == 0 else brentq(f, grid[k], grid[k + 1], xtol=1e-15)
         # a real orbit: Δr < 0 at its left turning point, > 0 at the right one (restoring), and the wheelset
         # moves all the way between them: C − S(y) >= 0 inside, or it would turn back before the other end
-        if P.dr_at(a) <= 0 <= P.dr_at(a + 2 * amplitude) and _runs_through(P, a, amplitude):
+        if P.dr_at(a) <= 0 <= P.dr_at(a + 2 * amplitude) and _runs_through(P, a, a + 2 * amplitude, amplitude):
             roots.append(a)
     if not roots:
         return None
@@ -115,7 +115,7 @@ def annex_b(y, dr, amplitudes) -> np.ndarray:
             out.append(np.nan)
             continue
         th = 0.5 * np.pi * _GL_X
-        c_minus_s, tol = _balance(P, orb[0], A)
+        c_minus_s, tol = _balance(P, *orb, A)
         if np.any(c_minus_s[np.abs(_GL_X) < 0.9] <= tol):
             # ψ = 0 inside the orbit (Δr = 0 over a band, EN 15302 case E4): the wheelset drifts without
             # restoring, the wavelength is infinite and the conicity zero
