@@ -266,6 +266,60 @@ def test_loop_converges_in_the_threshold(short_track):
     assert out[1][0] == pytest.approx(out[0][0], rel=0.10)
 
 
+def _rate_of_one_run(cfg, irr, profile, vehicle):
+    """The loop's smoothed wear rate (mm per 10 000 km across the profile) of one run of ``profile``."""
+    res = prepare_track_run(profile, track_params(cfg), cfg["track"], irr, cfg["contact"], vehicle).run()
+    assert res.status == "ok"
+    s = WearSettings()
+    rw = A.run_wear(res.stored(), profile, s.law, 0.3, 0.46, every=int(round(res.fs / s.sample_hz)))
+    d, _ = smooth_wear(rw.mean_depth(s.wheel_rows(4)), float(rw.sigma[1] - rw.sigma[0]), s.moving_mm, s.lowess_mm)
+    return d / (rw.distance * 1e-3) * 1e7
+
+
+def test_wear_of_the_loops_runs_against_a_fine_step(short_track, repo):
+    """The loop's runs take wear.dt_s = 1 ms and are recorded at wear.sample_hz (docs/model.md §18): one
+    run's wear against 0.125 ms on the test track, on S1002 new (measured: largest rate 0.02 % apart, L1
+    across the profile 0.04 %) and on the most step-sensitive worn state of the Case I loops (the
+    shape-stability recommendation at 150 000 km: largest rate −6.2 %, worn area −1.4 %, L1 3.8 %; at 0.5 ms
+    −1.8 %, −1.6 %, 2.6 %); on the paper's 15 km track the same state gives −2.8 % in the largest rate
+    (``bench/study_wear_step.py``). Recording only the samples the wear takes changes no bit of it."""
+    from wpfts.config import load
+    from wpfts.profiles import read_profile
+    from wpfts.wear.run import loop_vehicle
+
+    cfg, _ = short_track
+    tc = cfg["track"]
+    layout = design_layout(tc["curves"], tc["straight_m"], tc["transitions"], tc["directions"])
+    irr, _ = configured_irregularities(tc["irregularities"], layout.length, cfg["seeds"]["irregularities"])
+    worn = read_profile(repo / "tests" / "data" / "worn_shape_stability_150000km.csv")
+    loop_veh = loop_vehicle(cfg["vehicle"], load()["wear"])
+    assert loop_veh["dt_s"] == 1e-3 and loop_veh["output_hz"] == 100.0
+    tolerances = ((wheel_profile("S1002", 1e-4), 0.002, 0.002, 0.002), (worn, 0.1, 0.03, 0.06))
+    for profile, tol_max, tol_area, tol_l1 in tolerances:
+        fine = _rate_of_one_run(cfg, irr, profile, {**cfg["vehicle"], "dt_s": 1.25e-4})
+        loop = _rate_of_one_run(cfg, irr, profile, loop_veh)
+        assert loop.max() == pytest.approx(fine.max(), rel=tol_max)
+        assert loop.sum() == pytest.approx(fine.sum(), rel=tol_area)
+        assert np.abs(loop - fine).sum() < tol_l1 * np.abs(fine).sum()
+    every_sample = _rate_of_one_run(cfg, irr, worn, {**loop_veh, "output_hz": 500.0})
+    assert np.array_equal(every_sample, loop)
+
+
+def test_the_loops_runs_take_their_own_step(repo):
+    from wpfts.config import complete, load
+    from wpfts.wear.run import loop_vehicle
+
+    loop = loop_vehicle({"dt_s": 5e-4, "output_hz": 500.0, "speed_kmh": 200.0}, {"dt_s": 1e-3, "sample_hz": 100.0})
+    assert loop == {"dt_s": 1e-3, "output_hz": 100.0, "speed_kmh": 200.0}
+    assert loop_vehicle({"dt_s": 5e-4, "output_hz": 500.0}, {"dt_s": None, "sample_hz": 50.0})["dt_s"] == 5e-4
+    assert loop_vehicle({"dt_s": 5e-4, "output_hz": 500.0}, {"sample_hz": 50.0})["output_hz"] == 100.0
+    assert load()["wear"]["dt_s"] == 1e-3
+    cfg = load()
+    cfg["wear"]["dt_s"] = 5e-3
+    with pytest.raises(InputError, match="wear.dt_s"):
+        complete(cfg)
+
+
 def test_loop_keeps_the_steps_done_when_a_run_fails(short_track):
     cfg, simulate = short_track
     calls = []

@@ -25,6 +25,7 @@ import pandas as pd
 from wpfts.assess.cci import mbs_cci
 from wpfts.assess.safety import instability_limit
 from wpfts.assess.track_run import displacement_distribution, run_instability
+from wpfts.errors import InputError
 from wpfts.files import atomic_path
 from wpfts.geometry.conicity import nominal_conicity
 from wpfts.geometry.contact import lateral_grid
@@ -73,6 +74,20 @@ def profile_measures(track_params: dict, geometry: dict | None, cci: dict | None
         return out
 
     return measure
+
+
+def loop_vehicle(vehicle: dict, wear: dict) -> dict:
+    """The ``vehicle`` section of the loop's track runs: their step ``wear.dt_s`` (null: ``vehicle.dt_s``), and
+    their record at the wear's own sampling ``wear.sample_hz`` (at least 100 Hz) instead of
+    ``vehicle.output_hz``.
+
+    Why: at 1 ms a run's wear agrees with that of 0.125 ms within 3 % on the most step-sensitive worn state
+    met (0.5 ms: 2 %), where one loop's depth at 150 000 km carries 6-7 %; recording only the samples the wear
+    takes leaves its wear bit for bit the same and moves the state's CCI by < 0.1 % and its ΣY RMS by < 2 %;
+    the two halve a step (docs/model.md §18, ``bench/study_wear_step.py``)."""
+    dt = wear.get("dt_s")  # its range: the configuration schema
+    out = {**vehicle, "output_hz": max(100.0, float(wear.get("sample_hz", 100.0)))}
+    return out if dt is None else {**out, "dt_s": float(dt)}
 
 
 def write_history(hist: WearHistory, out: Path, summary: dict) -> None:
@@ -143,6 +158,7 @@ def configured_wear(
     The loop goes on from the checkpoint in ``out`` when it is of the same wheel, configuration and code
     (:mod:`wpfts.wear.checkpoint`) unless ``fresh``."""
     settings = WearSettings.from_config(wear, contact)
+    vehicle = loop_vehicle(vehicle, wear)
     q0 = static_wheel_load(vehicle.get("parameters"))
     measure = profile_measures(track_params, geometry, cci, q0)
     key = fingerprint(
@@ -162,7 +178,10 @@ def configured_wear(
 
     def simulate(profile):
         sim = prepare_track_run(profile, track_params, track_cfg, irregularities, contact, vehicle, geometry)
-        return sim.run()
+        try:
+            return sim.run()
+        except InputError as e:  # the step check of a worn state's contact: name the loop's own step
+            raise InputError(f"{profile.name}: {e} (the wear loop's runs take wear.dt_s, null: vehicle.dt_s)") from e
 
     def on_step(h):
         write_history(h, out, summarise(h, limits, wear, 0.0, wheel.name))

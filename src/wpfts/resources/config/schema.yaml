@@ -320,6 +320,7 @@ properties:
         items: {type: number, exclusiveMinimum: 0}
         default: [50000.0, 100000.0, 150000.0]
       sample_hz: {type: number, exclusiveMinimum: 0, default: 100.0}
+      dt_s: {type: [number, "null"], minimum: 1.0e-6, maximum: 2.0e-3, default: 1.0e-3}
       conicity_limit: {type: [number, "null"], exclusiveMinimum: 0, default: null}
       hollow_limit_mm: {type: [number, "null"], exclusiveMinimum: 0, default: null}
       stop_at_reprofiling: {type: boolean, default: false}
