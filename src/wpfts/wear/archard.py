@@ -215,11 +215,22 @@ def _strip_depths(pw, mat, wmap, grids, depth):
 
 
 @njit(cache=True)
-def _strip_depths_exact(pw, mat, wmap, tables, strips, depth):
+def _level_points(slip_par, nl):
+    """The four points of each of the ``nl`` slip-level bins at which the map is taken, as factors of a
+    patch's slip level (the same for every patch: computed once per kernel call)."""
+    f = np.empty((nl, 4))
+    for q in range(nl):
+        for m in range(4):
+            f[q, m] = np.exp(slip_par[SP_LEV0] + (q + (m + 0.5) / 4.0) * slip_par[SP_DLEV])
+    return f
+
+
+@njit(cache=True)
+def _strip_depths_exact(pw, mat, wmap, tables, strips, depth, points):
     """The same as :func:`_strip_depths` (Jendel's map) on the exact theory's slip field
     (:mod:`wpfts.wear.slip_table`): each strip's share of the patch's frictional work −(Fx ξ + Fy η + Mz φ)
     (forces from the creep table of the vehicle loop), split by slip level and by pressure; the map's
-    coefficient averaged over each bin (four points a bin)."""
+    coefficient averaged over each bin (at the four ``points`` of :func:`_level_points` a bin)."""
     slip_values, slip_log_mean, slip_par, creep_values, creep_par = tables
     a, b, N, V, mu, G = pw[PW_A], pw[PW_B], pw[PW_N], pw[PW_V], pw[PW_MU], mat[M_G]
     xi, eta, phi = pw[PW_XI], pw[PW_ETA], pw[PW_PHI]
@@ -239,7 +250,7 @@ def _strip_depths_exact(pw, mat, wmap, tables, strips, depth):
     for q in range(nl):
         kk = 0.0
         for m in range(4):
-            s = mu * p0 / G * level * np.exp(slip_par[SP_LEV0] + (q + (m + 0.5) / 4.0) * slip_par[SP_DLEV])
+            s = mu * p0 / G * level * points[q, m]
             kk += jendel_k_sliding(s * V, wmap)
         kv[q] = 0.25 * kk
     seized = np.empty(npr)  # share of each pressure bin above the seizure pressure
@@ -278,6 +289,7 @@ def wear_kernel(patches, mat, wmap, tables, sigma0, dsigma, out, volume):
     nx, ny = int(mat[M_NX]), int(mat[M_NY])
     grids = (np.zeros((ny, nx)), np.zeros((ny, nx)), np.zeros((ny, nx)), np.zeros((ny, nx)), np.zeros((ny, nx)))
     strips = np.zeros((tables[0].shape[4], tables[0].shape[5]))
+    points = _level_points(tables[2], strips.shape[1] - int(tables[2][SP_NP]))
     if exact:
         ny = strips.shape[0]
     depth = np.zeros(ny)
@@ -288,7 +300,7 @@ def wear_kernel(patches, mat, wmap, tables, sigma0, dsigma, out, volume):
             continue
         wheel = int(pw[PW_WHEEL])
         if exact:
-            vol = _strip_depths_exact(pw, mat, wmap, tables, strips, depth)
+            vol = _strip_depths_exact(pw, mat, wmap, tables, strips, depth, points)
         else:
             vol = _strip_depths(pw, mat, wmap, grids, depth)
         weight = pw[PW_DS] / (2.0 * np.pi * pw[PW_R])  # passages of one surface element over the distance
