@@ -6,7 +6,8 @@ smoothed), compared with the smallest step's.
     .venv/bin/python bench/study_wear_step.py PROFILE [PROFILE ...] [--dt MS ...] [--config F]
 
 PROFILE: a wheel name (S1002) or a profile file (a `wpfts wear` output's worn_50000km.csv). --dt: the steps
-in ms (default 0.25 0.5 1). Prints one Markdown row per profile and step: the largest depth rate (mm per
+in ms (default 0.25 0.5 1); --hz: the runs' record rate (default vehicle.output_hz, 500 Hz; the loop's is
+wear.sample_hz, 100 Hz). Prints one Markdown row per profile and step: the largest depth rate (mm per
 10 000 km, the number the loop's mileage step follows) and where on the profile it lies, the worn area rate,
 the L1 distance of the smoothed rate across the profile from the first step's (relative to its L1 norm),
 the MBS-based CCI and the EN 14363 ΣY RMS of the run, the run's wall time.
@@ -67,9 +68,12 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("profiles", nargs="+")
     ap.add_argument("--dt", nargs="+", type=float, default=[0.25, 0.5, 1.0], help="steps, ms")
+    ap.add_argument("--hz", type=float, default=None, help="record rate of the runs, Hz [vehicle.output_hz]")
     ap.add_argument("--config", default=None)
     a = ap.parse_args()
     cfg, _, irr, vehicle = _configured_inputs(types.SimpleNamespace(config=a.config, wheel="S1002", rail="60E2"))
+    if a.hz is not None:
+        vehicle["output_hz"] = a.hz
     settings = WearSettings.from_config(cfg["wear"], cfg["contact"])
     q0 = static_wheel_load(vehicle.get("parameters"))
     print(
