@@ -81,10 +81,11 @@ def loop_vehicle(vehicle: dict, wear: dict) -> dict:
     their record at the wear's own sampling ``wear.sample_hz`` (at least 100 Hz) instead of
     ``vehicle.output_hz``.
 
-    Why: at 1 ms a run's wear agrees with that of 0.125 ms within 3 % on the most step-sensitive worn state
-    met (0.5 ms: 2 %), where one loop's depth at 150 000 km carries 6-7 %; recording only the samples the wear
-    takes leaves its wear bit for bit the same and moves the state's CCI by < 0.1 % and its ΣY RMS by < 2 %;
-    the two halve a step (docs/model.md §18, ``bench/study_wear_step.py``)."""
+    Why: at 1 ms the largest wear rate of a run lies within 3 % of a 4-8 times smaller step's on ten of eleven
+    worn states measured (9 % on one, whose distribution is 6-7 % off at 0.5 ms too), where one loop's depth
+    at 150 000 km carries 6-7 %; recording only the samples the wear takes leaves its wear bit for bit the
+    same and moves the state's CCI by < 0.1 % and its ΣY RMS by < 2 %. A run then takes 2.4-2.8 s instead of
+    5.8-9.8 s (docs/model.md §18, ``bench/study_wear_step.py``)."""
     dt = wear.get("dt_s")  # its range: the configuration schema
     out = {**vehicle, "output_hz": max(100.0, float(wear.get("sample_hz", 100.0)))}
     return out if dt is None else {**out, "dt_s": float(dt)}

@@ -145,7 +145,7 @@ wear:                         # long-term wheel wear (paper Fig. 14): config/REA
   smoothing: {moving_mm: 1.0, lowess_mm: 3.0}
   save_km: [50000.0, 100000.0, 150000.0]   # worn profiles written at these mileages
   sample_hz: 100.0            # run samples used for the wear (of output_hz)
-  dt_s: 1.0e-3                # RK4 step of the loop's runs, s (null: vehicle.dt_s; docs/model.md §18: wear within 3 % of 0.125 ms)
+  dt_s: 1.0e-3                # RK4 step of the loop's runs, s (null: vehicle.dt_s; its effect: docs/model.md §18)
   conicity_limit: null        # reprofiling also when the equivalent conicity at 3 mm exceeds this (or is undefined)
   hollow_limit_mm: null       # reprofiling also when the tread is worn hollow by more than this
   stop_at_reprofiling: false  # true: the loop ends at the first limit crossed (status reprofiled)
