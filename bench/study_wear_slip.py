@@ -37,6 +37,7 @@ from wpfts.wear.archard import (
     PW_V,
     PW_XI,
     WearLaw,
+    _level_points,
     _strip_depths,
     _strip_depths_exact,
 )
@@ -49,6 +50,7 @@ _MAT, _WMAP = WearLaw(slip="fastsim").arrays()
 H = _MAT[M_H]
 _TMAT, _ = WearLaw().arrays()
 _TABLES = WearLaw().tables()
+_POINTS = _level_points(_TABLES)
 
 
 def exact_wear(a, b, N, xi, eta, phi, grid):
@@ -63,7 +65,7 @@ def table_wear(a, b, N, xi, eta, phi):
     pw = np.zeros(NPW)
     pw[[PW_A, PW_B, PW_N, PW_XI, PW_ETA, PW_PHI, PW_V, PW_MU]] = a, b, N, xi, eta, phi, V, MU
     depth = np.zeros(_TABLES[0].shape[4])
-    volume = _strip_depths_exact(pw, _TMAT, _WMAP, _TABLES, np.zeros(_TABLES[0].shape[4:]), depth)
+    volume = _strip_depths_exact(pw, _TMAT, _WMAP, _TABLES, np.zeros(_TABLES[0].shape[4:]), depth, _POINTS)
     y = -b + (np.arange(depth.size) + 0.5) * 2 * b / depth.size
     return float(volume), float(np.sum(depth * y) / np.sum(depth)) if volume > 0 else 0.0
 

@@ -28,8 +28,8 @@ from wpfts.profiles import read_profile, wheel_profile
 from wpfts.vehicle.parameters import static_wheel_load
 from wpfts.vehicle.run import prepare_track_run
 from wpfts.wear.archard import run_wear
-from wpfts.wear.evolution import WearSettings
-from wpfts.wear.update import arc_length, smooth_wear
+from wpfts.wear.evolution import WearSettings, smoothed_rate
+from wpfts.wear.update import arc_length
 
 
 def wear_of_run(profile, cfg, irr, vehicle, settings, q0) -> dict:
@@ -44,9 +44,7 @@ def wear_of_run(profile, cfg, irr, vehicle, settings, q0) -> dict:
     every = max(1, int(round(float(res.fs) / settings.sample_hz)))
     rw = run_wear(run, profile, settings.law, cfg["contact"]["mu"], cfg["wheelset"]["r0_mm"] * 1e-3, every=every)
     dsig = float(rw.sigma[1] - rw.sigma[0])
-    rows = settings.wheel_rows(len(rw.wheels) // 2)
-    d, _ = smooth_wear(rw.mean_depth(rows), dsig, settings.moving_mm, settings.lowess_mm)
-    rate = d / (rw.distance * 1e-3) * 1e7  # mm per 10 000 km
+    rate = smoothed_rate(rw, settings)[0] * 1e7  # mm per 10 000 km
     y = np.interp(rw.sigma, arc_length(profile), profile.y)
     g = cfg["geometry"]
     tab = track_geometry(profile, **cfg["track_params"]).table(y=lateral_grid(g["range_mm"], g["step_mm"]), roll=True)

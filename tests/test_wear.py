@@ -21,7 +21,7 @@ from wpfts.track.irregularities import configured_irregularities
 from wpfts.track.layout import design_layout
 from wpfts.vehicle.run import prepare_track_run
 from wpfts.wear import archard as A
-from wpfts.wear.evolution import WearSettings, crossing_km, reprofiling, wear_evolution, wear_rows
+from wpfts.wear.evolution import WearSettings, crossing_km, reprofiling, smoothed_rate, wear_evolution, wear_rows
 from wpfts.wear.update import arc_length, lowess, moving_average, smooth_wear, worn_profile
 
 H = 2.75e9
@@ -272,8 +272,7 @@ def _rate_of_one_run(cfg, irr, profile, vehicle):
     assert res.status == "ok"
     s = WearSettings()
     rw = A.run_wear(res.stored(), profile, s.law, 0.3, 0.46, every=int(round(res.fs / s.sample_hz)))
-    d, _ = smooth_wear(rw.mean_depth(s.wheel_rows(4)), float(rw.sigma[1] - rw.sigma[0]), s.moving_mm, s.lowess_mm)
-    return d / (rw.distance * 1e-3) * 1e7
+    return smoothed_rate(rw, s)[0] * 1e7
 
 
 def test_wear_of_the_loops_runs_against_a_fine_step(short_track, repo):
@@ -509,7 +508,8 @@ def test_slip_table_gives_the_exact_theorys_wear(patch):
     rows = _patch(N=N, xi=xi, eta=eta, phi=phi, a=a, b=b, V=55.6)
     tables = law.tables()
     depth = np.zeros(tables[0].shape[4])
-    vol = A._strip_depths_exact(rows[0], mat, wmap, tables, np.zeros(tables[0].shape[4:]), depth)
+    strips, points = np.zeros(tables[0].shape[4:]), A._level_points(tables)
+    vol = A._strip_depths_exact(rows[0], mat, wmap, tables, strips, depth, points)
     ref, ref_rows, y, _, _ = direct_wear(a, b, N, xi, eta, phi, 55.6, 0.3, law.G, wmap, law.hardness)
     yt = -b + (np.arange(depth.size) + 0.5) * 2 * b / depth.size
     print(f"{patch}: table {vol:.4g}, direct {ref:.4g}, ratio {vol / ref:.3f}")

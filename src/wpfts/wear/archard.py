@@ -215,9 +215,11 @@ def _strip_depths(pw, mat, wmap, grids, depth):
 
 
 @njit(cache=True)
-def _level_points(slip_par, nl):
-    """The four points of each of the ``nl`` slip-level bins at which the map is taken, as factors of a
-    patch's slip level (the same for every patch: computed once per kernel call)."""
+def _level_points(tables):
+    """The four points of each slip-level bin of the slip table (``tables``: :meth:`WearLaw.tables`) at which
+    the map is taken, as factors of a patch's slip level (the same for every patch: computed once per call)."""
+    slip_par = tables[2]
+    nl = tables[0].shape[5] - int(slip_par[SP_NP])
     f = np.empty((nl, 4))
     for q in range(nl):
         for m in range(4):
@@ -289,7 +291,7 @@ def wear_kernel(patches, mat, wmap, tables, sigma0, dsigma, out, volume):
     nx, ny = int(mat[M_NX]), int(mat[M_NY])
     grids = (np.zeros((ny, nx)), np.zeros((ny, nx)), np.zeros((ny, nx)), np.zeros((ny, nx)), np.zeros((ny, nx)))
     strips = np.zeros((tables[0].shape[4], tables[0].shape[5]))
-    points = _level_points(tables[2], strips.shape[1] - int(tables[2][SP_NP]))
+    points = _level_points(tables)
     if exact:
         ny = strips.shape[0]
     depth = np.zeros(ny)

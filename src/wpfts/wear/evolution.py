@@ -30,7 +30,7 @@ import pandas as pd
 from wpfts.assess.table import EXTRA_OBJECTIVES
 from wpfts.errors import InputError
 from wpfts.profiles.profile import Profile
-from wpfts.wear.archard import WearLaw, run_wear
+from wpfts.wear.archard import RunWear, WearLaw, run_wear
 from wpfts.wear.update import smooth_wear, worn_profile
 
 WHEEL_CHOICES = ("all", "leading")
@@ -139,6 +139,18 @@ class WearHistory:
     step: int = 0
 
 
+def smoothed_rate(rw: RunWear, settings: WearSettings) -> tuple[np.ndarray, float]:
+    """The wear rate of one run as the loop takes it: the mean depth of the wheels that feed the profile,
+    smoothed, per km run (m/km across the profile's arc-length grid), and the smoothing's area factor."""
+    d, factor = smooth_wear(
+        rw.mean_depth(settings.wheel_rows(len(rw.wheels) // 2)),
+        float(rw.sigma[1] - rw.sigma[0]),
+        settings.moving_mm,
+        settings.lowess_mm,
+    )
+    return d / (rw.distance * 1e-3), factor
+
+
 def _state_row(km, step, profile, measure, run, depth, dsig, extra) -> dict:
     row = {
         "km": km,
@@ -212,10 +224,7 @@ def wear_evolution(
         if sigma is None:
             sigma, depth = rw.sigma, np.zeros_like(rw.sigma)
         dsig = float(sigma[1] - sigma[0])
-        d, factor = smooth_wear(
-            rw.mean_depth(settings.wheel_rows(len(rw.wheels) // 2)), dsig, settings.moving_mm, settings.lowess_mm
-        )
-        rate = d / (rw.distance * 1e-3)  # m per km
+        rate, factor = smoothed_rate(rw, settings)  # m per km
         extra = {"run_status": "ok", "max_rate_mm_per_10000km": float(rate.max() * 1e7), "smoothing_factor": factor}
         hist.rows.append(_state_row(km, step, profile, measure, run, depth, dsig, extra))
         why = stop(hist.rows) if stop is not None else None
