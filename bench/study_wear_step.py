@@ -3,7 +3,7 @@ loop's runs): for each profile (new or a worn state of a loop) one run of the pa
 wear as the loop takes it (Jendel's map on the configured slip field, the mean of the configured wheels,
 smoothed), compared with the smallest step's.
 
-    .venv/bin/python bench/study_wear_step.py PROFILE [PROFILE ...] [--dt MS ...] [--config F]
+    .venv/bin/python bench/study_wear_step.py PROFILE [PROFILE ...] [--dt MS ...] [--hz HZ] [--config F]
 
 PROFILE: a wheel name (S1002) or a profile file (a `wpfts wear` output's worn_50000km.csv). --dt: the steps
 in ms (default 0.25 0.5 1); --hz: the runs' record rate (default vehicle.output_hz, 500 Hz; the loop's is

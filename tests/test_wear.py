@@ -278,7 +278,7 @@ def _rate_of_one_run(cfg, irr, profile, vehicle):
 def test_wear_of_the_loops_runs_against_a_fine_step(short_track, repo):
     """The loop's runs take wear.dt_s = 1 ms and are recorded at wear.sample_hz (docs/model.md §18): one
     run's wear against 0.125 ms on the test track, on S1002 new (measured: largest rate 0.02 % apart, L1
-    across the profile 0.04 %) and on the most step-sensitive worn state of the Case I loops (the
+    across the profile 0.04 %) and on a step-sensitive worn state of the Case I loops (the
     shape-stability recommendation at 150 000 km: largest rate −6.2 %, worn area −1.4 %, L1 3.8 %; at 0.5 ms
     −1.8 %, −1.6 %, 2.6 %); on the paper's 15 km track the same state gives −2.8 % in the largest rate
     (``bench/study_wear_step.py``). Recording only the samples the wear takes changes no bit of it."""
