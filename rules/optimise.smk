@@ -21,6 +21,7 @@ rule recommend:
     input:
         table=f"{RES}/objectives/table.parquet",
         surrogates=f"{RES}/optimisation/surrogates.json",
+        baseline=f"{RES}/profiles/baseline.csv",
     output:
         json=f"{RES}/optimisation/{{case}}.json",
         figure=report(
@@ -38,6 +39,7 @@ rule recommend:
         bounds=config["design"]["bounds"],
         seed=config["seeds"]["pso"],
         limits=config["profiles"]["en15313_limits"],
+        step_mm=config["baseline"]["step_mm"],
     script:
         "../scripts/recommend.py"
 

@@ -1,6 +1,7 @@
 """Rule recommend: one weight case on the objective table — adaptive × manual weights, RBF surrogate with
 its leave-one-out error, PSO with the dense-grid check inside the feasible region; JSON and the response
-figure."""
+figure. The EN 15313 limits hold for each recommended profile's own dimensions (computed on its RSFT profile of
+the baseline), not only for their surrogates'."""
 
 import json
 
@@ -9,7 +10,8 @@ from _helpers import run
 from wpfts.errors import InputError
 from wpfts.files import atomic_path
 from wpfts.optimise.rbf import read_networks
-from wpfts.optimise.recommend import recommend_profiles, usable_samples
+from wpfts.optimise.recommend import exact_dimensions, recommend_profiles, usable_samples
+from wpfts.profiles import read_profile
 from wpfts.report.optimise import plot_message, plot_response
 from wpfts.tables import read_parquet
 
@@ -19,9 +21,10 @@ def main(snakemake, log):
     case_name = snakemake.wildcards.case
     table, _ = read_parquet(snakemake.input.table)
     surrogates = read_networks(snakemake.input.surrogates)
+    dims = exact_dimensions(read_profile(snakemake.input.baseline), p.step_mm * 1e-3)
     out = {"case": case_name, "weights": p.case}
     try:
-        res = recommend_profiles(table, p.case, p.bounds, p.seed, p.limits, surrogates=surrogates)
+        res = recommend_profiles(table, p.case, p.bounds, p.seed, p.limits, surrogates=surrogates, dimensions=dims)
     except InputError as e:  # e.g. the case weighs an objective not computed yet: said, not fatal
         out.update(status="not computable", reason=str(e), recommendations=[])
         plot_message(snakemake.output.figure, f"weight case {case_name}: not computable\n{e}")

@@ -23,6 +23,7 @@ def main(snakemake, log):
                     "alpha2": r["alpha2"],
                     "predicted_o": r["predicted_o"],
                     **{f"pred_{k}": v for k, v in r["predicted"].items()},
+                    **r.get("dimensions", {}),  # the recommended profile's own EN 15313 dimensions
                 }
             )
     cols = ["rid", "case", "region", "alpha1", "alpha2", "predicted_o"]
@@ -31,7 +32,8 @@ def main(snakemake, log):
         table,
         snakemake.output[0],
         "recommended profiles of every weight case (rid = case-R<region>); "
-        "pred_*: the RBF surrogate's prediction of each objective at the recommendation",
+        "pred_*: the RBF surrogate's prediction of each objective at the recommendation; "
+        "Sh_mm, Sd_mm, qR_mm: the recommended profile's own EN 15313 dimensions",
     )
     log.info("%d recommendations from %d cases", len(table), len(snakemake.input))
 

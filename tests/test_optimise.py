@@ -196,6 +196,34 @@ def test_recommendations_stay_in_the_feasible_region():
     )
 
 
+def test_a_recommended_profile_meets_the_flange_limit_with_its_own_dimensions():
+    # The optimum lies on the Sd limit and the samples' Sd is that of S1002's RSFT profiles minus 0.05 mm (a
+    # surrogate that errs low, as an interpolation does by a little): by its surrogate the recommendation is
+    # feasible, by its own profile it is not, until the limit the surrogate is held to is tightened.
+    from wpfts.optimise.recommend import exact_dimensions, recommend_profiles
+    from wpfts.profiles import flange_dimensions, rsft, s1002
+
+    base = s1002()
+    dims = exact_dimensions(base, 1e-4)
+    t = synthetic_table(40)
+    t["Sd_mm"] = dims(t[["alpha1", "alpha2"]].to_numpy())["Sd_mm"] - 0.05
+    lim = {"Sd_mm": [22.0, 32.5]}  # the free optimum (0.98, 1.004) has Sd ≈ 32.9 mm
+    surrogate_only = recommend_profiles(t, {"wt": 1}, BOUNDS, seed=2, en15313_limits=lim)["recommendations"][0]
+    own = float(dims(np.array([[surrogate_only["alpha1"], surrogate_only["alpha2"]]]))["Sd_mm"][0])
+    assert own == pytest.approx(32.55, abs=0.01)  # over the limit by the surrogate's error
+    res = recommend_profiles(t, {"wt": 1}, BOUNDS, seed=2, en15313_limits=lim, dimensions=dims)
+    r = res["recommendations"][0]
+    prof = rsft(base, r["alpha1"], r["alpha2"], step=1e-4)
+    assert flange_dimensions(prof).as_mm()["Sd_mm"] == pytest.approx(r["dimensions"]["Sd_mm"], abs=1e-12)
+    assert 32.5 - 0.01 < r["dimensions"]["Sd_mm"] <= 32.5  # on the limit, inside it
+    assert "surrogate within [22, 32.44" in res["constraints"][0]
+    # a case whose optimum is inside the limits is left as the surrogate puts it
+    inside = {"Sd_mm": [22.0, 34.0]}
+    a = recommend_profiles(t, {"wt": 1}, BOUNDS, seed=2, en15313_limits=inside)["recommendations"][0]
+    b = recommend_profiles(t, {"wt": 1}, BOUNDS, seed=2, en15313_limits=inside, dimensions=dims)["recommendations"][0]
+    assert (a["alpha1"], a["alpha2"]) == (b["alpha1"], b["alpha2"])
+
+
 def test_pareto_front_of_two_conflicting_objectives():
     from wpfts.optimise.recommend import pareto_front
 

@@ -275,8 +275,9 @@ def _cmd_recommend(args) -> int:
 
     import pandas as pd
 
-    from wpfts.optimise.recommend import recommend_profiles
+    from wpfts.optimise.recommend import exact_dimensions, recommend_profiles
     from wpfts.optimise.weights import parse_weight_list
+    from wpfts.profiles import wheel_profile
 
     path = Path(args.table)
     if not path.is_file():
@@ -299,8 +300,13 @@ def _cmd_recommend(args) -> int:
         raise InputError(
             f"--bounds '{args.bounds}': each lower bound must be below its upper bound (a1_lo < a1_hi, a2_lo < a2_hi)"
         )
-    limits = load_config(args.config)["profiles"]["en15313_limits"]  # they bound the recommendations
-    res = recommend_profiles(table, case, {"alpha1": b[:2], "alpha2": b[2:]}, args.seed, limits)
+    cfg = load_config(args.config)
+    limits = cfg["profiles"]["en15313_limits"]  # they bound the recommendations
+    dims = None
+    if args.wheel:  # the samples' baseline: each recommended profile's own EN 15313 dimensions meet the limits
+        step = cfg["baseline"]["step_mm"] * 1e-3
+        dims = exact_dimensions(wheel_profile(args.wheel, step), step)
+    res = recommend_profiles(table, case, {"alpha1": b[:2], "alpha2": b[2:]}, args.seed, limits, dimensions=dims)
     if args.json:
         print(json.dumps({"case": label, **{k: v for k, v in res.items() if not k.startswith("_")}}))
         return 0
@@ -312,9 +318,10 @@ def _cmd_recommend(args) -> int:
         print("  no recommendation: no point of the design space is predicted feasible")
     for r in res["recommendations"]:
         pred = ", ".join(f"{k}={v:.4g}" for k, v in r["predicted"].items())
+        own = ", ".join(f"{k}={v:.4f}" for k, v in r.get("dimensions", {}).items())
         print(
             f"  region {r['region']}: alpha1 = {r['alpha1']:.5f}, alpha2 = {r['alpha2']:.5f}, "
-            f"o = {r['predicted_o']:.4g}; predicted {pred}"
+            f"o = {r['predicted_o']:.4g}; predicted {pred}" + (f"; the profile's own {own}" if own else "")
         )
     return 0
 
@@ -634,6 +641,12 @@ def build_parser() -> argparse.ArgumentParser:
     )
     r.add_argument("--bounds", default="0.95,1.05,0.98,1.02", help="a1_lo,a1_hi,a2_lo,a2_hi [paper's passenger case]")
     r.add_argument("--seed", type=int, default=12299, help="PSO seed [12299]")
+    r.add_argument(
+        "--wheel",
+        default=None,
+        help="the samples' baseline profile (name or file): each recommended profile then meets the EN 15313 "
+        "limits with its own dimensions, not only with their surrogates' [surrogates only]",
+    )
     r.add_argument("--json", action="store_true", help="print the result as JSON")
     r.set_defaults(func=_cmd_recommend)
 

@@ -10,6 +10,7 @@ from wpfts.errors import InputError
 from wpfts.optimise.pso import recommend
 from wpfts.optimise.rbf import MIN_SAMPLES, RBFNetwork, fit_rbf
 from wpfts.optimise.weights import EXTRA_OBJECTIVES, MAXIMISED, OBJECTIVES, weighted_objective
+from wpfts.profiles import Profile, flange_dimensions, rsft
 
 
 def usable_samples(table: pd.DataFrame) -> pd.DataFrame:
@@ -55,17 +56,30 @@ def _surrogate(t: pd.DataFrame, c: str, bounds: dict, surrogates: dict | None) -
     return net
 
 
-def feasibility(table: pd.DataFrame, bounds: dict, en15313_limits: dict | None, surrogates: dict | None = None):
+def _g(v) -> str:
+    return "None" if v is None else f"{v:.8g}"
+
+
+def feasibility(
+    table: pd.DataFrame,
+    bounds: dict,
+    en15313_limits: dict | None,
+    surrogates: dict | None = None,
+    held: dict | None = None,
+):
     """A predicate over design points: the RBF surrogates of the EN 15313 dimensions (within
     ``en15313_limits``, {name: [lo, hi]} with None for no limit) and of the EN 14363 quantities (below the
     limit columns ``Q_limit`` …) all satisfied. Returns (predicate, description of the constraints used).
-    ``surrogates``: networks of :func:`fit_surrogates` of the same table (else each is fitted here)."""
+    ``surrogates``: networks of :func:`fit_surrogates` of the same table (else each is fitted here).
+    ``held``: tighter limits that the surrogates of the dimensions are held to (:func:`recommend_profiles`)."""
     cons, text = [], []
     for c in EN15313:
         if en15313_limits and c in table.columns and c in en15313_limits:
             lo, hi = en15313_limits[c]
-            cons.append((_surrogate(table, c, bounds, surrogates), lo, hi))
-            text.append(f"{c} in [{lo}, {hi}]")
+            hlo, hhi = (held or en15313_limits)[c]
+            cons.append((_surrogate(table, c, bounds, surrogates), hlo, hhi))
+            held_text = "" if [hlo, hhi] == [lo, hi] else f" (surrogate within [{_g(hlo)}, {_g(hhi)}])"
+            text.append(f"{c} in [{lo}, {hi}]{held_text}")
     for c in EN14363:
         lim = f"{c}_limit"
         if c in table.columns and lim in table.columns:
@@ -86,6 +100,72 @@ def feasibility(table: pd.DataFrame, bounds: dict, en15313_limits: dict | None, 
     return ok, text
 
 
+def exact_dimensions(baseline: Profile, step_m: float):
+    """The EN 15313 dimensions of the RSFT profiles of ``baseline`` as the workflow builds them (grid step
+    ``step_m``), computed on each profile itself: a callable (n, 2) design points -> {column: (n,) mm}."""
+
+    def dims(P):
+        rows = [flange_dimensions(rsft(baseline, a1, a2, step=step_m)).as_mm() for a1, a2 in np.atleast_2d(P)]
+        return {c: np.array([r[c] for r in rows]) for c in EN15313}
+
+    return dims
+
+
+#: how often the surrogate limits of the dimensions may be tightened before a recommendation is dropped
+MAX_TIGHTENING = 8
+#: the least tightening, mm: well above the rounding of α in the recommendations table
+MIN_TIGHTENING_MM = 1e-6
+
+
+def _tighten(held: dict, limits: dict, exact: dict) -> bool:
+    """Move each held limit that a recommended profile's own dimension crosses inwards by the excess and a
+    tenth (the surrogate's error varies little over the few µm of α that this moves); True if any moved."""
+    moved = False
+    for c, (lo, hi) in limits.items():
+        if c not in exact:
+            continue
+        hlo, hhi = held[c]
+        if hi is not None and exact[c].max() > hi:
+            hhi -= 1.1 * (exact[c].max() - hi) + MIN_TIGHTENING_MM
+            moved = True
+        if lo is not None and exact[c].min() < lo:
+            hlo += 1.1 * (lo - exact[c].min()) + MIN_TIGHTENING_MM
+            moved = True
+        held[c] = [hlo, hhi]
+    return moved
+
+
+def _within(limits: dict, exact: dict, k: int) -> bool:
+    """Recommendation k's own dimensions within the limits."""
+    return all(
+        (lo is None or exact[c][k] >= lo) and (hi is None or exact[c][k] <= hi)
+        for c, (lo, hi) in limits.items()
+        if c in exact
+    )
+
+
+def _feasible_recommendations(net, t, bounds, seed, limits, surrogates, dimensions):
+    """PSO inside the surrogates' feasible region. With ``dimensions`` (:func:`exact_dimensions`) each
+    recommended profile's own EN 15313 dimensions are checked: where one crosses its limit (the optimum on a
+    limit, where the surrogate errs by its small interpolation error), the surrogate's limit is tightened and
+    the search repeated. Returns (recommendations, exact dimensions or None, predicate, constraint text)."""
+    lower = [bounds["alpha1"][0], bounds["alpha2"][0]]
+    upper = [bounds["alpha1"][1], bounds["alpha2"][1]]
+    limits = {c: list(v) for c, v in (limits or {}).items() if c in EN15313 and c in t.columns}
+    held = {c: list(v) for c, v in limits.items()}
+    for _ in range(MAX_TIGHTENING + 1):
+        ok, text = feasibility(t, bounds, limits, surrogates, held=held)
+        recs = recommend(net, lower, upper, seed, feasible=ok)
+        if dimensions is None or not recs:
+            return recs, None, ok, text
+        exact = dimensions(np.array([[r.alpha1, r.alpha2] for r in recs]))
+        if not _tighten(held, limits, exact):
+            return recs, exact, ok, text
+    keep = [k for k in range(len(recs)) if _within(limits, exact, k)]  # still outside: dropped, and said
+    text.append(f"{len(recs) - len(keep)} recommendation(s) dropped: their profiles cross an EN 15313 limit")
+    return [recs[k] for k in keep], {c: v[keep] for c, v in exact.items()}, ok, text
+
+
 def recommend_profiles(
     table: pd.DataFrame,
     case: dict,
@@ -94,25 +174,32 @@ def recommend_profiles(
     en15313_limits: dict | None = None,
     feasible_only: bool = True,
     surrogates: dict | None = None,
+    dimensions=None,
 ) -> dict:
     """Recommendations for one weight case: surrogate LOO error, adaptive weights, (α1, α2) and predictions.
     With ``feasible_only`` the recommendations come from the region where the surrogates of the EN 15313
     dimensions and EN 14363 quantities meet their limits (those the table has). ``surrogates``: the
-    per-objective networks of :func:`fit_surrogates` of this table (else they are fitted here, once)."""
+    per-objective networks of :func:`fit_surrogates` of this table (else they are fitted here, once).
+    ``dimensions`` (:func:`exact_dimensions` of the samples' baseline): every recommended profile meets the
+    EN 15313 limits with its own dimensions, not only with their surrogates', and reports them."""
     t = usable_samples(table)
     if surrogates is None:  # one fit per column for the constraints and the predictions alike
         surrogates = fit_surrogates(t, bounds)
     o, det = weighted_objective(t, case)
     A = t[["alpha1", "alpha2"]].to_numpy(float)
     net = fit_rbf(A, o, bounds)
-    lower = [bounds["alpha1"][0], bounds["alpha2"][0]]
-    upper = [bounds["alpha1"][1], bounds["alpha2"][1]]
-    ok, constraints = feasibility(t, bounds, en15313_limits, surrogates) if feasible_only else (None, [])
-    recs = recommend(net, lower, upper, seed, feasible=ok)
+    if feasible_only:
+        recs, exact, ok, constraints = _feasible_recommendations(
+            net, t, bounds, seed, en15313_limits, surrogates, dimensions
+        )
+    else:
+        lower = [bounds["alpha1"][0], bounds["alpha2"][0]]
+        upper = [bounds["alpha1"][1], bounds["alpha2"][1]]
+        recs, exact, ok, constraints = recommend(net, lower, upper, seed), None, None, []
     present = [c for c in (*OBJECTIVES, *EXTRA_OBJECTIVES) if c in t.columns]
     per_obj = {c: _surrogate(t, c, bounds, surrogates) for c in present}
     out = []
-    for r in recs:
+    for k, r in enumerate(recs):
         pt = np.array([[r.alpha1, r.alpha2]])
         out.append(
             {
@@ -122,6 +209,7 @@ def recommend_profiles(
                 "region": r.region,
                 # every objective is >= 0 by definition: a surrogate that undershoots is clipped at 0
                 "predicted": {c: max(0.0, float(net_c(pt)[0])) for c, net_c in per_obj.items()},
+                **({} if exact is None else {"dimensions": {c: float(v[k]) for c, v in exact.items()}}),
             }
         )
     return {
