@@ -41,7 +41,22 @@ def test_the_cache_key_follows_the_numba_sources_only(tmp_path):
     (tmp_path / "plain.py").write_text("x = 2\n")
     assert source_hash(tmp_path) == h0  # a change outside compiled code keeps the cache
     (tmp_path / "kernel.py").write_text("from numba import njit\n# edited\n")
-    assert source_hash(tmp_path) != h0  # any change to a numba source starts a fresh one
+    h1 = source_hash(tmp_path)
+    assert h1 != h0  # any change to a numba source starts a fresh one
+    (tmp_path / "cli.py").write_text('print("numba compiles the kernels now")\n')
+    assert source_hash(tmp_path) == h1  # a file that only mentions numba is not compiled code
+    (tmp_path / "dynamics").mkdir()
+    (tmp_path / "dynamics" / "arrays.py").write_text('M = namedtuple("M", "a b")\n')
+    h2 = source_hash(tmp_path)
+    assert h2 != h1  # the named tuples the kernels take are
+    (tmp_path / "dynamics" / "arrays.py").write_text('M = namedtuple("M", "b a")\n')
+    h3 = source_hash(tmp_path)
+    assert h3 != h2
+    (tmp_path / "sub.py").write_text("import numpy as np\n\ndef f():\n    from numba.core import types\n")
+    h4 = source_hash(tmp_path)
+    assert h4 != h3  # an import inside a function counts too
+    (tmp_path / "notes.py").write_text("from numbat import x\n")
+    assert source_hash(tmp_path) == h4  # another package whose name starts alike does not
 
 
 def test_the_first_run_notice_looks_in_the_cache_directory(tmp_path):

@@ -61,7 +61,7 @@ def fingerprint(wheel: Profile, settings: WearSettings, **inputs) -> str:
     for f in sorted(package.glob("*/data/*.npz")):
         tables.update(f.relative_to(package).as_posix().encode() + b"\0" + f.read_bytes())
     doc = {
-        "sources": source_hash(package, marker=None, length=64),
+        "sources": source_hash(package, compiled_only=False, length=64),
         "tables": tables.hexdigest(),
         "wheel": [wheel.y, wheel.z],
         "settings": physics,
