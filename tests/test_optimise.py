@@ -196,7 +196,7 @@ def test_recommendations_stay_in_the_feasible_region():
     )
 
 
-def test_a_recommended_profile_meets_the_flange_limit_with_its_own_dimensions():
+def test_a_recommended_profile_meets_the_flange_limit_with_its_own_dimensions(tmp_path, capsys):
     # The optimum lies on the Sd limit and the samples' Sd is that of S1002's RSFT profiles minus 0.05 mm (a
     # surrogate that errs low, as an interpolation does by a little): by its surrogate the recommendation is
     # feasible, by its own profile it is not, until the limit the surrogate is held to is tightened.
@@ -222,6 +222,17 @@ def test_a_recommended_profile_meets_the_flange_limit_with_its_own_dimensions():
     a = recommend_profiles(t, {"wt": 1}, BOUNDS, seed=2, en15313_limits=inside)["recommendations"][0]
     b = recommend_profiles(t, {"wt": 1}, BOUNDS, seed=2, en15313_limits=inside, dimensions=dims)["recommendations"][0]
     assert (a["alpha1"], a["alpha2"]) == (b["alpha1"], b["alpha2"])
+    # the command line: --wheel names the samples' baseline
+    import json
+
+    from wpfts.cli import main
+
+    f = tmp_path / "objectives.csv"
+    t.to_csv(f, index=False)
+    assert main(["recommend", "--table", str(f), "--weights", "wt=1", "--wheel", "S1002", "--json"]) == 0
+    r = json.loads(capsys.readouterr().out)["recommendations"][0]
+    own = dims(np.array([[r["alpha1"], r["alpha2"]]]))
+    assert r["dimensions"] == {c: float(v[0]) for c, v in own.items()}
 
 
 def test_pareto_front_of_two_conflicting_objectives():
