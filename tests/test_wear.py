@@ -141,6 +141,42 @@ def test_hollow_wear_raises_the_conicity():
     assert 0.1e-3 < h < 0.6e-3 and abs(y_h) < 8e-3
 
 
+def test_flank_wear_only_removes_material():
+    """Wear concentrated on the steep flange face (0.1 mm a step in a band of 0.7 mm SD at the face's steepest
+    point, 40 steps, the worn profile of each step worn again) of the steepest-flanged RSFT corner: the surface
+    never rises and never folds back. A cubic spline through the moved points, which crowd together in y where
+    the flank is steep, raised it by 0.5 mm (added material) and folded it back after 8 steps. The first
+    step, while the band is resolved by the profile's points, keeps the worn area."""
+    from wpfts.profiles import rsft, s1002
+
+    new = rsft(s1002(), 1.05, 0.98, step=1e-4)
+    p, rise = new, 0.0
+    for k in range(40):
+        sig = arc_length(p)
+        face = np.flatnonzero((p.y > -0.045) & (p.y < -0.030))
+        j = face[np.argmax(np.abs(p.spline(p.y[face], 1)))]
+        depth = 1e-4 * np.exp(-0.5 * ((sig - sig[j]) / 0.7e-3) ** 2)
+        q = worn_profile(p, sig, depth, "flank", "test")
+        lost = p.z_at(q.y) - q.z
+        rise = max(rise, float(-lost.min()))
+        if k == 0:  # the points lie 0.34 mm apart along the arc there (slope 3.2): the band is resolved
+            assert np.trapezoid(lost, q.y) == pytest.approx(np.trapezoid(depth, sig), rel=0.01)
+        p = q
+    assert rise < 1e-6  # m: interpolation error only (measured 0.2 µm)
+    assert np.all(new.z_at(p.y) - p.z > -1e-6)
+
+
+def test_wear_of_a_ridge_is_its_exact_offset():
+    """A ridge z = h − |y| (a right-angled wedge of material) worn 1 mm deep everywhere: the offsets of its two
+    flanks cross, and the worn surface is the wedge lowered by 1 mm · √2 exactly, the loop above the crossing
+    removed (the update refused this profile before: it "turned back")."""
+    y = np.round(np.arange(-100, 101) * 1e-4, 12)
+    ridge = Profile(y, 0.02 - np.abs(y), "ridge", "test")
+    worn = worn_profile(ridge, arc_length(ridge), np.full(y.size, 1e-3), "worn", "test")
+    inner = np.abs(worn.y) < 8e-3  # away from the ends, whose points move along one flank's normal only
+    assert worn.z[inner] == pytest.approx(0.02 - np.abs(worn.y[inner]) - 1e-3 * np.sqrt(2), abs=1e-11)
+
+
 def test_hollow_depth_of_a_groove_by_hand():
     """A flat tread behind a flange, with a groove of depth d (Gaussian) and a false flange of height f on its
     field side: the hollow depth is d below the lower rim, the flat tread (f = 0) or the false flange's top."""

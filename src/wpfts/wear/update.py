@@ -8,12 +8,17 @@
   result is scaled to the area before smoothing all the same (smoothing moves material across the
   profile, it neither removes nor adds any), and :func:`smooth_wear` reports the factor it applied.
 * **Update**: each profile point moves inwards along the profile's normal by the depth at its arc length;
-  the moved points are put back on the profile's uniform lateral grid by the cubic spline through them.
+  the moved points are put back on the profile's uniform lateral grid by the monotone piecewise-cubic
+  (PCHIP, Fritsch–Carlson) interpolant through them. Where the flank is steep the moved points crowd
+  together in y; a cubic spline through them overshoots there, raised the surface by up to 0.5 mm (added
+  material) and folded the profile back within a few steps of flank wear (``tests/test_wear.py``); PCHIP
+  does not overshoot its points.
 """
 
 from __future__ import annotations
 
 import numpy as np
+from scipy.interpolate import PchipInterpolator
 
 from wpfts.errors import InputError
 from wpfts.profiles.profile import Profile
@@ -60,20 +65,55 @@ def smooth_wear(
     return out * factor, factor
 
 
+def _lower_envelope(ys: np.ndarray, zs: np.ndarray, at: np.ndarray) -> np.ndarray:
+    """The lowest z of the polyline (ys, zs) at each lateral position ``at`` (inf where no segment spans it)."""
+    y0, y1, z0, z1 = ys[:-1], ys[1:], zs[:-1], zs[1:]
+    Y = at[:, None]
+    span = (Y >= np.minimum(y0, y1)) & (Y <= np.maximum(y0, y1))
+    dy = np.where(y1 != y0, y1 - y0, 1.0)
+    seg = np.where(y1 != y0, z0 + (Y - y0) / dy * (z1 - z0), np.minimum(z0, z1))
+    return np.where(span, seg, np.inf).min(axis=1)
+
+
+def fold_window(y: np.ndarray, margin: int = 50) -> tuple[int, int] | None:
+    """(lo, hi): the moved points from ``margin`` before the first to ``margin`` after the last place where
+    they fold back in y (y[i + 1] <= y[i]); None where they do not."""
+    bad = np.flatnonzero(np.diff(y) <= 0)
+    if bad.size == 0:
+        return None
+    return max(int(bad[0]) - margin, 0), min(int(bad[-1]) + margin + 2, y.size)
+
+
 def worn_profile(profile: Profile, sigma: np.ndarray, depth: np.ndarray, name: str, source: str) -> Profile:
     """``profile`` with ``depth`` (m, on the arc-length grid ``sigma``) removed along its normals, on its own
-    lateral grid. Raises if the worn points no longer form a single-valued profile."""
+    lateral grid.
+
+    Where the moved points fold back in y (:func:`fold_window`), the worn surface is the lowest of the
+    overlapping branches (the material lies below the profile): the loop above it — the swallowtail of
+    offsets whose normals converge, or the lip of a band worn into a steep flank, which a profile z(y)
+    cannot hold — is removed with the wear, and the grid points there take the polyline's lower envelope.
+    Raises if the points left still do not form a single-valued profile."""
     s = np.interp(arc_length(profile), sigma, depth, left=0.0, right=0.0)
     dz = profile.spline(profile.y, 1)
     norm = np.sqrt(1.0 + dz * dz)
     y = profile.y + s * dz / norm  # inward normal of z(y) (material below z): (dz, -1)/norm
     z = profile.z - s / norm
-    if np.any(np.diff(y) <= 0):
-        i = int(np.flatnonzero(np.diff(y) <= 0)[0])
+    win = fold_window(y)
+    keep = np.ones(y.size, bool)
+    if win is not None:
+        lo, hi = win
+        keep[lo:hi] = z[lo:hi] <= _lower_envelope(y[lo:hi], z[lo:hi], y[lo:hi]) + 1e-12
+    yk, zk = y[keep], z[keep]
+    if np.any(np.diff(yk) <= 0):
+        i = int(np.flatnonzero(np.diff(yk) <= 0)[0])
         raise InputError(
-            f"wheel profile '{profile.name}': the worn profile turns back near y = {y[i] * 1e3:.2f} mm "
+            f"wheel profile '{profile.name}': the worn profile turns back near y = {yk[i] * 1e3:.2f} mm "
             "(the wear of one step is too uneven for the point spacing: lower wear.threshold_mm)"
         )
-    moved = Profile(y, z, name, source, profile.kind)
-    grid = profile.y[(profile.y >= y[0]) & (profile.y <= y[-1])]
-    return Profile(grid, moved.z_at(grid), name, source, profile.kind)
+    on = (profile.y >= yk[0]) & (profile.y <= yk[-1])
+    grid = profile.y[on]
+    zg = PchipInterpolator(yk, zk)(grid)
+    if win is not None:  # the envelope there, never above the surface before (a chord across a notch can be)
+        inside = (grid >= y[lo:hi].min()) & (grid <= y[lo:hi].max())
+        zg[inside] = np.minimum(_lower_envelope(y[lo:hi], z[lo:hi], grid[inside]), profile.z[on][inside])
+    return Profile(grid, zg, name, source, profile.kind)
