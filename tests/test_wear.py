@@ -355,6 +355,36 @@ def test_the_loops_runs_take_their_own_step(repo):
         complete(cfg)
 
 
+def test_a_run_that_derails_is_run_again_at_a_finer_step():
+    """The loop's run refines its step where the explicit step fails (derailed, diverged) and only there, down
+    to the finest step, and takes the first step that runs halved once more; a run that still fails at the
+    finest step is what the loop records."""
+    from types import SimpleNamespace
+
+    from wpfts.wear.run import FINEST_STEP_S, run_refined
+
+    def prepare(stable_below):  # a stand-in whose runs fail above a step
+        def make(dt):
+            status = "ok" if dt <= stable_below else "derailed"
+            return SimpleNamespace(run=lambda: SimpleNamespace(status=status, reason=f"at {dt}"))
+
+        return make
+
+    said = []
+    res, dt = run_refined(prepare(6e-4), 1e-3, log=said.append)  # fails at 1 ms, runs at 0.5: taken at 0.25
+    assert (res.status, dt, len(said)) == ("ok", 2.5e-4, 2)
+    res, dt = run_refined(prepare(1.0), 1e-3, log=said.append)
+    assert (res.status, dt, len(said)) == ("ok", 1e-3, 2)  # a stable run is not repeated
+    res, dt = run_refined(prepare(2e-4), 1e-3, log=said.append)  # runs first at 0.125 ms, the finest
+    assert (res.status, dt, len(said)) == ("ok", FINEST_STEP_S, 5)
+    res, dt = run_refined(prepare(0.0), 1e-3, log=said.append)
+    assert (res.status, dt, len(said)) == ("derailed", FINEST_STEP_S, 8)
+    # a run that ends ok but is suspect (its ΣY RMS above the limit, in the loop) is confirmed the same way
+    ok_runs = prepare(1.0)
+    res, dt = run_refined(ok_runs, 1e-3, log=said.append, suspect=lambda r: "high" if r.reason == "at 0.001" else None)
+    assert (res.status, dt, len(said)) == ("ok", 2.5e-4, 10)
+
+
 def test_loop_keeps_the_steps_done_when_a_run_fails(short_track):
     cfg, simulate = short_track
     calls = []

@@ -91,6 +91,40 @@ def loop_vehicle(vehicle: dict, wear: dict) -> dict:
     return out if dt is None else {**out, "dt_s": float(dt)}
 
 
+#: the finest step a loop's run is refined to when it derails or diverges (the step tight curves with flange
+#: contact need with the default creep law, docs/model.md §15)
+FINEST_STEP_S = 1.25e-4
+
+
+def run_refined(prepare, dt: float, log=print, finest: float = FINEST_STEP_S, suspect=None):
+    """``prepare(dt).run()``, and where that run derails or diverges, or ``suspect(run)`` gives a reason to
+    doubt it, the same run at half the step, down to ``finest``; the first finer step whose run passes is
+    halved once more and that run is taken. At the loop's 1 ms a worn flank in flange contact can make the
+    explicit step unstable, which a real derailment is not, and a step that only just runs is not to be
+    trusted either: a flange-wearing state of docs/model.md §18 derailed at 1 ms and ran at 0.5 ms with a ΣY
+    RMS of 48 kN, at 0.25 ms with 4.9 kN. Returns (run result, the step it took)."""
+
+    def doubt(res):
+        if res.status in ("derailed", "diverged"):
+            return f"{res.status} ({res.reason})"
+        return suspect(res) if suspect is not None and res.status == "ok" else None
+
+    res = prepare(dt).run()
+    why = doubt(res)
+    while why and dt / 2 >= finest * (1 - 1e-9):
+        log(f"the run at a step of {dt:g} s: {why}; again at {dt / 2:g} s")
+        dt /= 2
+        res = prepare(dt).run()
+        why = doubt(res)
+        if not why:
+            if dt / 2 >= finest * (1 - 1e-9):  # a step that only just passes: once more at half of it
+                log(f"the run at {dt:g} s passes; taken at {dt / 2:g} s")
+                dt /= 2
+                res = prepare(dt).run()
+            break
+    return res, dt
+
+
 def write_history(hist: WearHistory, out: Path, summary: dict) -> None:
     """The loop's files (module text) for what is done so far."""
     out.mkdir(parents=True, exist_ok=True)
@@ -177,12 +211,30 @@ def configured_wear(
     resume, why = (None, "a fresh start was asked") if fresh else load_checkpoint(out / CHECKPOINT, key, settings)
     log(f"wear loop: {why}" if resume else f"wear loop from 0 km: {why}")
 
+    base_dt = float(vehicle.get("dt_s", 5e-4))
+    confirmed: list[str] = []  # the state whose running instability a finer step confirmed (the first)
+    limit_kN = instability_limit(q0) * 1e-3
+
+    def unstable(res):
+        """A reason to confirm a run at a finer step: its EN 14363 running instability above the limit (the
+        loop's one limit taken from its runs), until one state's is confirmed so."""
+        if confirmed:
+            return None
+        rms = run_instability(res.stored(), q0)["sumY_rms_kN"]
+        return f"ΣY RMS {rms:.1f} kN above its limit {limit_kN:.1f} kN" if rms > limit_kN else None
+
     def simulate(profile):
-        sim = prepare_track_run(profile, track_params, track_cfg, irregularities, contact, vehicle, geometry)
+        def prepare(dt):
+            veh = {**vehicle, "dt_s": dt}
+            return prepare_track_run(profile, track_params, track_cfg, irregularities, contact, veh, geometry)
+
         try:
-            return sim.run()
+            res, dt = run_refined(prepare, base_dt, log=lambda m: log(f"{profile.name}: {m}"), suspect=unstable)
         except InputError as e:  # the step check of a worn state's contact: name the loop's own step
             raise InputError(f"{profile.name}: {e} (the wear loop's runs take wear.dt_s, null: vehicle.dt_s)") from e
+        if dt < base_dt and res.status == "ok" and unstable(res):
+            confirmed.append(profile.name)  # later states are not confirmed again: the first crossing is the one
+        return res
 
     def on_step(h):
         write_history(h, out, summarise(h, limits, wear, 0.0, wheel.name))
