@@ -70,7 +70,7 @@ class WearSettings:
     lowess_mm: float = 3.0
     save_km: tuple = (50000.0, 100000.0, 150000.0)
     sample_hz: float = 100.0
-    max_steps: int = 2000
+    max_steps: int = 300
     law: WearLaw = field(default_factory=WearLaw)
 
     def __post_init__(self):
@@ -113,7 +113,7 @@ class WearSettings:
             lowess_mm=sm.get("lowess_mm", 3.0),
             save_km=tuple(float(k) for k in (save if save is not None else (total,))),
             sample_hz=w.get("sample_hz", 100.0),
-            max_steps=int(w.get("max_steps", 2000)),
+            max_steps=int(w.get("max_steps", 300)),
             law=law,
         )
 

@@ -149,4 +149,4 @@ wear:                         # long-term wheel wear (paper Fig. 14): config/REA
   conicity_limit: null        # reprofiling also when the equivalent conicity at 3 mm exceeds this (or is undefined)
   hollow_limit_mm: null       # reprofiling also when the tread is worn hollow by more than this
   stop_at_reprofiling: false  # true: the loop ends at the first limit crossed (status reprofiled)
-  max_steps: 2000
+  max_steps: 300              # updates at most (tread-wearing profiles: 84-178); goes on from its checkpoint with more

@@ -324,4 +324,4 @@ properties:
       conicity_limit: {type: [number, "null"], exclusiveMinimum: 0, default: null}
       hollow_limit_mm: {type: [number, "null"], exclusiveMinimum: 0, default: null}
       stop_at_reprofiling: {type: boolean, default: false}
-      max_steps: {type: integer, minimum: 1, default: 2000}
+      max_steps: {type: integer, minimum: 1, default: 300}
