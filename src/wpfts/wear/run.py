@@ -91,8 +91,8 @@ def loop_vehicle(vehicle: dict, wear: dict) -> dict:
     return out if dt is None else {**out, "dt_s": float(dt)}
 
 
-#: the finest step a loop's run is refined to when it derails or diverges (the step tight curves with flange
-#: contact need with the default creep law, docs/model.md §15)
+#: the finest step a loop's run is refined to when it derails, diverges or is suspect (:func:`run_refined`; the
+#: step tight curves with flange contact need with the default creep law, docs/model.md §15)
 FINEST_STEP_S = 1.25e-4
 
 
