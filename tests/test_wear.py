@@ -361,6 +361,7 @@ def test_a_run_that_derails_is_run_again_at_a_finer_step():
     finest step is what the loop records."""
     from types import SimpleNamespace
 
+    from wpfts.errors import StepTooLarge
     from wpfts.wear.run import FINEST_STEP_S, run_refined
 
     def prepare(stable_below):  # a stand-in whose runs fail above a step
@@ -371,18 +372,53 @@ def test_a_run_that_derails_is_run_again_at_a_finer_step():
         return make
 
     said = []
-    res, dt = run_refined(prepare(6e-4), 1e-3, log=said.append)  # fails at 1 ms, runs at 0.5: taken at 0.25
-    assert (res.status, dt, len(said)) == ("ok", 2.5e-4, 2)
-    res, dt = run_refined(prepare(1.0), 1e-3, log=said.append)
-    assert (res.status, dt, len(said)) == ("ok", 1e-3, 2)  # a stable run is not repeated
-    res, dt = run_refined(prepare(2e-4), 1e-3, log=said.append)  # runs first at 0.125 ms, the finest
-    assert (res.status, dt, len(said)) == ("ok", FINEST_STEP_S, 5)
-    res, dt = run_refined(prepare(0.0), 1e-3, log=said.append)
-    assert (res.status, dt, len(said)) == ("derailed", FINEST_STEP_S, 8)
+    res, dt, why = run_refined(prepare(6e-4), 1e-3, log=said.append)  # fails at 1 ms, runs at 0.5: taken at 0.25
+    assert (res.status, dt, why, len(said)) == ("ok", 2.5e-4, None, 2)
+    res, dt, why = run_refined(prepare(1.0), 1e-3, log=said.append)
+    assert (res.status, dt, why, len(said)) == ("ok", 1e-3, None, 2)  # a stable run is not repeated
+    res, dt, why = run_refined(prepare(2e-4), 1e-3, log=said.append)  # runs first at 0.125 ms, the finest
+    assert (res.status, dt, why, len(said)) == ("ok", FINEST_STEP_S, None, 5)
+    res, dt, why = run_refined(prepare(0.0), 1e-3, log=said.append)
+    assert (res.status, dt, len(said)) == ("derailed", FINEST_STEP_S, 8) and why.startswith("derailed")
     # a run that ends ok but is suspect (its ΣY RMS above the limit, in the loop) is confirmed the same way
     ok_runs = prepare(1.0)
-    res, dt = run_refined(ok_runs, 1e-3, log=said.append, suspect=lambda r: "high" if r.reason == "at 0.001" else None)
-    assert (res.status, dt, len(said)) == ("ok", 2.5e-4, 10)
+    res, dt, why = run_refined(
+        ok_runs, 1e-3, log=said.append, suspect=lambda r: "high" if r.reason == "at 0.001" else None
+    )
+    assert (res.status, dt, why, len(said)) == ("ok", 2.5e-4, None, 10)
+    # ... and one that stays suspect down to the finest step is taken there with its reason (a confirmed crossing)
+    res, dt, why = run_refined(ok_runs, 1e-3, log=said.append, suspect=lambda r: "high")
+    assert (res.status, dt, why) == ("ok", FINEST_STEP_S, "high")
+
+    # a step the run's own check refuses as too large for its creep forces is refined the same way; refused
+    # at the finest step too, the refusal is the loop's error
+    def refused_above(limit):
+        def make(dt):
+            if dt > limit:
+                raise StepTooLarge(f"wear.dt_s = {dt:g} s is too large")
+            return SimpleNamespace(run=lambda: SimpleNamespace(status="ok", reason=f"at {dt}"))
+
+        return make
+
+    res, dt, why = run_refined(refused_above(6e-4), 1e-3, log=said.append)
+    assert (res.status, dt, why) == ("ok", 2.5e-4, None) and "refused" in said[-2]
+    with pytest.raises(StepTooLarge, match="too large"):
+        run_refined(refused_above(1e-4), 1e-3, log=said.append)
+
+
+def test_a_resumed_loop_knows_the_crossing_a_finer_step_confirmed():
+    """The loop confirms the first running instability at a finer step and no later one; a loop resumed from
+    its checkpoint finds that state in the rows (each records its run's step), so it does not confirm another."""
+    from wpfts.wear.run import confirmed_states
+
+    rows = [
+        {"km": 0.0, "run_dt_s": 1e-3, "sumY_rms_kN": 30.0},  # above the limit but never refined: not confirmed
+        {"km": 500.0, "run_dt_s": 2.5e-4, "sumY_rms_kN": 8.0},  # refined, below the limit
+        {"km": 900.0, "run_dt_s": 1.25e-4, "sumY_rms_kN": 40.0},  # refined and still above: the confirmed one
+        {"km": 1200.0, "CCI": 0.1},  # a row without a run step (a loop from before 2026-12-21)
+    ]
+    assert confirmed_states(rows, 1e-3, 23.2) == ["900 km"]
+    assert confirmed_states(rows[:2], 1e-3, 23.2) == []
 
 
 def test_loop_keeps_the_steps_done_when_a_run_fails(short_track):

@@ -22,7 +22,7 @@ from wpfts.dynamics import layout as K
 from wpfts.dynamics import rk4
 from wpfts.dynamics.arrays import ContactTable, TrackTable, VehicleArrays
 from wpfts.dynamics.bodies import work_size
-from wpfts.errors import InputError
+from wpfts.errors import InputError, StepTooLarge
 from wpfts.files import H5_LOCKING, atomic_path
 from wpfts.track.irregularities import B_HALF, Irregularities
 from wpfts.track.layout import TrackLayout
@@ -425,7 +425,7 @@ class Simulation:
         dt, lim = self.settings.dt, self.settings.max_creep_step
         rate = self.creep_rate / v_lowest
         if rate * dt > lim:
-            raise InputError(
+            raise StepTooLarge(
                 f"vehicle.dt_s = {dt:g} s is too large for a run down to {v_lowest * 3.6:.1f} km/h: the creep forces "
                 f"damp the wheelsets at {rate:.0f} 1/s there and the explicit RK4 step needs rate × dt <= {lim:g}; "
                 f"use vehicle.dt_s <= {lim / rate:.2g} s, or run above {self.creep_rate * dt / lim * 3.6:.1f} km/h"

@@ -52,6 +52,7 @@ UNITS = {
     "sumY_wheelset": "1",
     "sumY_rms_limit_kN": "kN",
     "run_status": "",
+    "run_dt_s": "s",
     "step_km": "km",
     "max_rate_mm_per_10000km": "mm/10000km",
     "smoothing_factor": "1",
@@ -151,6 +152,11 @@ def smoothed_rate(rw: RunWear, settings: WearSettings) -> tuple[np.ndarray, floa
     return d / (rw.distance * 1e-3), factor
 
 
+def _run_step(res) -> float:
+    """The integration step of a state's run, s (NaN for a run that does not say: a test's stand-in)."""
+    return float(getattr(res, "meta", {}).get("dt", np.nan))
+
+
 def _state_row(km, step, profile, measure, run, depth, dsig, extra) -> dict:
     row = {
         "km": km,
@@ -215,7 +221,7 @@ def wear_evolution(
                     None,
                     depth if depth is not None else np.zeros(0),
                     1e-4,
-                    {"run_status": res.status},
+                    {"run_status": res.status, "run_dt_s": _run_step(res)},
                 )
             )
             break
@@ -225,7 +231,12 @@ def wear_evolution(
             sigma, depth = rw.sigma, np.zeros_like(rw.sigma)
         dsig = float(sigma[1] - sigma[0])
         rate, factor = smoothed_rate(rw, settings)  # m per km
-        extra = {"run_status": "ok", "max_rate_mm_per_10000km": float(rate.max() * 1e7), "smoothing_factor": factor}
+        extra = {
+            "run_status": "ok",
+            "run_dt_s": _run_step(res),
+            "max_rate_mm_per_10000km": float(rate.max() * 1e7),
+            "smoothing_factor": factor,
+        }
         hist.rows.append(_state_row(km, step, profile, measure, run, depth, dsig, extra))
         why = stop(hist.rows) if stop is not None else None
         if why:

@@ -25,7 +25,7 @@ import pandas as pd
 from wpfts.assess.cci import mbs_cci
 from wpfts.assess.safety import instability_limit
 from wpfts.assess.track_run import displacement_distribution, run_instability
-from wpfts.errors import InputError
+from wpfts.errors import StepTooLarge
 from wpfts.files import atomic_path
 from wpfts.geometry.conicity import nominal_conicity
 from wpfts.geometry.contact import lateral_grid
@@ -97,32 +97,48 @@ FINEST_STEP_S = 1.25e-4
 
 
 def run_refined(prepare, dt: float, log=print, finest: float = FINEST_STEP_S, suspect=None):
-    """``prepare(dt).run()``, and where that run derails or diverges, or ``suspect(run)`` gives a reason to
-    doubt it, the same run at half the step, down to ``finest``; the first finer step whose run passes is
-    halved once more and that run is taken. At the loop's 1 ms a worn flank in flange contact can make the
-    explicit step unstable, which a real derailment is not, and a step that only just runs is not to be
-    trusted either: a flange-wearing state of docs/model.md §18 derailed at 1 ms and ran at 0.5 ms with a ΣY
-    RMS of 48 kN, at 0.25 ms with 4.9 kN. Returns (run result, the step it took)."""
+    """``prepare(dt).run()``, and where that run derails or diverges, its step is refused before it starts as
+    too large for the state's creep forces (:class:`StepTooLarge`), or ``suspect(run)`` gives a reason to doubt
+    it, the same run at half the step, down to ``finest``; the first finer step whose run passes is halved once
+    more and that run is taken. At the loop's 1 ms a worn flank in flange contact can make the explicit step
+    unstable, which a real derailment is not, and a step that only just runs is not to be trusted either: a
+    flange-wearing state of docs/model.md §18 derailed at 1 ms and ran at 0.5 ms with a ΣY RMS of 48 kN, at
+    0.25 ms with 4.9 kN. Returns (run result, the step it took, the doubt of that run: None, or the reason that
+    held at the finest step); a step still refused at ``finest`` raises its :class:`StepTooLarge`."""
 
-    def doubt(res):
+    def attempt(dt):
+        try:
+            res = prepare(dt).run()
+        except StepTooLarge as e:
+            return e, f"refused ({e})"
         if res.status in ("derailed", "diverged"):
-            return f"{res.status} ({res.reason})"
-        return suspect(res) if suspect is not None and res.status == "ok" else None
+            return res, f"{res.status} ({res.reason})"
+        return res, (suspect(res) if suspect is not None and res.status == "ok" else None)
 
-    res = prepare(dt).run()
-    why = doubt(res)
+    res, why = attempt(dt)
     while why and dt / 2 >= finest * (1 - 1e-9):
         log(f"the run at a step of {dt:g} s: {why}; again at {dt / 2:g} s")
         dt /= 2
-        res = prepare(dt).run()
-        why = doubt(res)
+        res, why = attempt(dt)
         if not why:
             if dt / 2 >= finest * (1 - 1e-9):  # a step that only just passes: once more at half of it
                 log(f"the run at {dt:g} s passes; taken at {dt / 2:g} s")
                 dt /= 2
-                res = prepare(dt).run()
+                res, why = attempt(dt)
             break
-    return res, dt
+    if isinstance(res, StepTooLarge):
+        raise res
+    return res, dt, why
+
+
+def confirmed_states(rows: list, base_dt: float, limit_kN: float) -> list[str]:
+    """The states of ``rows`` (a loop's, or its checkpoint's) whose running instability above ``limit_kN`` held
+    at a step finer than the loop's ``base_dt``: a resumed loop does not confirm a later crossing again."""
+    return [
+        f"{r['km']:.0f} km"
+        for r in rows
+        if r.get("run_dt_s", base_dt) < base_dt * (1 - 1e-9) and r.get("sumY_rms_kN", 0.0) > limit_kN
+    ]
 
 
 def write_history(hist: WearHistory, out: Path, summary: dict) -> None:
@@ -212,8 +228,11 @@ def configured_wear(
     log(f"wear loop: {why}" if resume else f"wear loop from 0 km: {why}")
 
     base_dt = float(vehicle.get("dt_s", 5e-4))
-    confirmed: list[str] = []  # the state whose running instability a finer step confirmed (the first)
     limit_kN = instability_limit(q0) * 1e-3
+    # the first state whose running instability a finer step confirmed: later ones are not confirmed again
+    confirmed = (
+        confirmed_states([r for r in resume.rows if r["step"] < resume.step], base_dt, limit_kN) if resume else []
+    )
 
     def unstable(res):
         """A reason to confirm a run at a finer step: its EN 14363 running instability above the limit (the
@@ -229,11 +248,14 @@ def configured_wear(
             return prepare_track_run(profile, track_params, track_cfg, irregularities, contact, veh, geometry)
 
         try:
-            res, dt = run_refined(prepare, base_dt, log=lambda m: log(f"{profile.name}: {m}"), suspect=unstable)
-        except InputError as e:  # the step check of a worn state's contact: name the loop's own step
-            raise InputError(f"{profile.name}: {e} (the wear loop's runs take wear.dt_s, null: vehicle.dt_s)") from e
-        if dt < base_dt and res.status == "ok" and unstable(res):
-            confirmed.append(profile.name)  # later states are not confirmed again: the first crossing is the one
+            res, dt, why = run_refined(prepare, base_dt, log=lambda m: log(f"{profile.name}: {m}"), suspect=unstable)
+        except StepTooLarge as e:  # refused even at the finest step: name the loop's own steps
+            raise StepTooLarge(
+                f"{profile.name}: {e} (the wear loop's runs take wear.dt_s, null: vehicle.dt_s, refined down to "
+                f"{FINEST_STEP_S:g} s)"
+            ) from e
+        if dt < base_dt and res.status == "ok" and why:
+            confirmed.append(profile.name)
         return res
 
     def on_step(h):
