@@ -101,6 +101,7 @@ rule pareto:
         table=f"{RES}/objectives/table.parquet",
         surrogates=f"{RES}/optimisation/surrogates.json",
         verification=f"{RES}/optimisation/verification.parquet",
+        baseline=f"{RES}/profiles/baseline.csv",
     output:
         table=f"{RES}/optimisation/pareto.csv",
         figure=report(
@@ -114,5 +115,6 @@ rule pareto:
         pair=config["weights"]["pareto"],
         bounds=config["design"]["bounds"],
         limits=config["profiles"]["en15313_limits"],
+        step_mm=config["baseline"]["step_mm"],
     script:
         "../scripts/pareto.py"

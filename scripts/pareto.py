@@ -6,7 +6,8 @@ from _helpers import run
 
 from wpfts.errors import InputError
 from wpfts.optimise.rbf import read_networks
-from wpfts.optimise.recommend import pareto_front, usable_samples
+from wpfts.optimise.recommend import exact_dimensions, pareto_front, usable_samples
+from wpfts.profiles import read_profile
 from wpfts.report.optimise import plot_message, plot_pareto
 from wpfts.tables import read_parquet, write_csv_table
 
@@ -18,7 +19,8 @@ def main(snakemake, log):
     ver, _ = read_parquet(snakemake.input.verification)
     surrogates = read_networks(snakemake.input.surrogates)
     try:
-        front = pareto_front(table, pair, p.bounds, p.limits, surrogates=surrogates)
+        dims = exact_dimensions(read_profile(snakemake.input.baseline), p.step_mm * 1e-3)
+        front = pareto_front(table, pair, p.bounds, p.limits, surrogates=surrogates, dimensions=dims)
     except InputError as e:
         write_csv_table(pd.DataFrame(columns=["alpha1", "alpha2", *pair]), snakemake.output.table, str(e))
         plot_message(snakemake.output.figure, f"Pareto front {pair[0]}–{pair[1]}: not computable\n{e}")
@@ -28,7 +30,8 @@ def main(snakemake, log):
         front,
         snakemake.output.table,
         f"Pareto front of {pair[0]} and {pair[1]} over the design space "
-        "from the RBF surrogates (predicted-feasible grid points), vcr maximised, others minimised",
+        "from the RBF surrogates (predicted-feasible grid points whose profiles meet the EN 15313 limits "
+        "with their own dimensions, Sh_mm, Sd_mm, qR_mm), vcr maximised, others minimised",
     )
     recs = [r for _, r in ver.iterrows() if pair[0] in ver.columns and pair[1] in ver.columns]
     plot_pareto(front, usable_samples(table), recs, pair, snakemake.output.figure)

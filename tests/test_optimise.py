@@ -253,6 +253,28 @@ def test_pareto_front_of_two_conflicting_objectives():
         pareto_front(t.drop(columns="RD"), ("RD", "fde"), BOUNDS)
 
 
+def test_every_point_of_the_pareto_front_meets_the_flange_limit_with_its_own_dimensions():
+    # the samples' Sd errs 0.05 mm low against their profiles' (as in the recommendation's test above): by the
+    # surrogates alone the front runs along the Sd limit outside it; with the profiles' own dimensions it does not
+    from wpfts.optimise.recommend import exact_dimensions, pareto_front
+    from wpfts.profiles import s1002
+
+    dims = exact_dimensions(s1002(), 1e-4)
+    t = synthetic_table(40)
+    t["Sd_mm"] = dims(t[["alpha1", "alpha2"]].to_numpy())["Sd_mm"] - 0.05
+    u = (t.alpha1 - 0.95) / 0.1
+    t["fde"], t["vcr"] = 0.1 + 0.2 * u, 300.0 + 100.0 * u
+    lim = {"Sd_mm": [22.0, 32.5]}
+    surrogate_only = pareto_front(t, ("vcr", "fde"), BOUNDS, lim, grid=41)
+    own = dims(surrogate_only[["alpha1", "alpha2"]].to_numpy())["Sd_mm"]
+    assert own.max() > 32.5 + 0.01  # the check below can fail
+    f = pareto_front(t, ("vcr", "fde"), BOUNDS, lim, grid=41, dimensions=dims)
+    assert len(f) > 5 and f.Sd_mm.max() <= 32.5
+    assert np.array_equal(f.Sd_mm.to_numpy(), dims(f[["alpha1", "alpha2"]].to_numpy())["Sd_mm"])
+    v = f.sort_values("vcr")  # still a front: fde rises with vcr
+    assert np.all(np.diff(v.fde.to_numpy()) >= -1e-9)
+
+
 def test_shared_surrogates_equal_fitting_in_place_and_belong_to_their_table(tmp_path):
     from wpfts.optimise.rbf import read_networks, write_networks
     from wpfts.optimise.recommend import fit_surrogates, recommend_profiles

@@ -144,13 +144,17 @@ def _within(limits: dict, exact: dict, k: int) -> bool:
     )
 
 
+def _box(bounds: dict) -> tuple[list, list]:
+    """The (lower, upper) corners of the design box ``bounds`` ({alpha1: [lo, hi], alpha2: [lo, hi]})."""
+    return [bounds["alpha1"][0], bounds["alpha2"][0]], [bounds["alpha1"][1], bounds["alpha2"][1]]
+
+
 def _feasible_recommendations(net, t, bounds, seed, limits, surrogates, dimensions):
     """PSO inside the surrogates' feasible region. With ``dimensions`` (:func:`exact_dimensions`) each
     recommended profile's own EN 15313 dimensions are checked: where one crosses its limit (the optimum on a
     limit, where the surrogate errs by its small interpolation error), the surrogate's limit is tightened and
     the search repeated. Returns (recommendations, exact dimensions or None, predicate, constraint text)."""
-    lower = [bounds["alpha1"][0], bounds["alpha2"][0]]
-    upper = [bounds["alpha1"][1], bounds["alpha2"][1]]
+    lower, upper = _box(bounds)
     limits = {c: list(v) for c, v in (limits or {}).items() if c in EN15313 and c in t.columns}
     held = {c: list(v) for c, v in limits.items()}
     for _ in range(MAX_TIGHTENING + 1):
@@ -193,9 +197,7 @@ def recommend_profiles(
             net, t, bounds, seed, en15313_limits, surrogates, dimensions
         )
     else:
-        lower = [bounds["alpha1"][0], bounds["alpha2"][0]]
-        upper = [bounds["alpha1"][1], bounds["alpha2"][1]]
-        recs, exact, ok, constraints = recommend(net, lower, upper, seed), None, None, []
+        recs, exact, ok, constraints = recommend(net, *_box(bounds), seed), None, None, []
     present = [c for c in (*OBJECTIVES, *EXTRA_OBJECTIVES) if c in t.columns]
     per_obj = {c: _surrogate(t, c, bounds, surrogates) for c in present}
     out = []
@@ -229,36 +231,53 @@ def recommend_profiles(
 
 def pareto_front(
     table: pd.DataFrame,
-    pair,
+    pair: tuple[str, str],
     bounds: dict,
     en15313_limits: dict | None = None,
     grid: int = 201,
     surrogates: dict | None = None,
+    dimensions=None,
 ):
     """The Pareto front of two objectives over the design space from their RBF surrogates (dense grid,
     predicted-feasible points only; ``vcr`` and ``reprofiling_km`` maximised, the others minimised).
     Returns a DataFrame of the non-dominated grid points (alpha1, alpha2 and the two predicted
-    objectives), sorted along the front."""
+    objectives), sorted along the front. With ``dimensions`` (:func:`exact_dimensions`) every point of the
+    front also meets the EN 15313 limits with its own profile's dimensions (a point on a limit where the
+    surrogate errs is dropped and the front taken again without it), and the front lists them."""
     t = usable_samples(table)
     a, b = pair
     for c in pair:
         if c not in t.columns:
             raise InputError(f"Pareto front: objective '{c}' is not in the objective table (not computed)")
     nets = [_surrogate(t, c, bounds, surrogates) for c in pair]
-    g1 = np.linspace(*bounds["alpha1"], grid)
-    g2 = np.linspace(*bounds["alpha2"], grid)
-    G1, G2 = np.meshgrid(g1, g2, indexing="ij")
+    G1, G2 = np.meshgrid(np.linspace(*bounds["alpha1"], grid), np.linspace(*bounds["alpha2"], grid), indexing="ij")
     P = np.column_stack([G1.ravel(), G2.ravel()])
     ok, _ = feasibility(t, bounds, en15313_limits, surrogates)
     P = P[ok(P)]
-    if P.shape[0] == 0:
-        return pd.DataFrame(columns=["alpha1", "alpha2", a, b])
-    V = np.column_stack([n(P) for n in nets])
+    V = np.column_stack([n(P) for n in nets]) if P.shape[0] else np.zeros((0, 2))
     S = V * np.array([-1.0 if c in MAXIMISED else 1.0 for c in pair])  # both to be minimised
-    order = np.lexsort((S[:, 1], S[:, 0]))
+    limits = {c: v for c, v in (en15313_limits or {}).items() if c in EN15313 and c in t.columns}
+    keep = np.ones(P.shape[0], bool)
+    while True:
+        front = np.flatnonzero(keep)[_non_dominated(S[keep])]
+        if dimensions is None or front.size == 0:
+            break
+        exact = dimensions(P[front])
+        outside = [k for k in range(front.size) if not _within(limits, exact, k)]
+        if not outside:
+            break
+        keep[front[outside]] = False
+    out = pd.DataFrame({"alpha1": P[front, 0], "alpha2": P[front, 1], a: V[front, 0], b: V[front, 1]})
+    if dimensions is not None and front.size:
+        out = out.assign(**{c: v for c, v in exact.items()})
+    return out
+
+
+def _non_dominated(S: np.ndarray) -> np.ndarray:
+    """Indices of the non-dominated rows of ``S`` (n, 2), both columns minimised, sorted along the front."""
     front, best = [], np.inf
-    for i in order:  # sweep in the first objective: keep points that improve the second
+    for i in np.lexsort((S[:, 1], S[:, 0])):  # sweep in the first objective: keep points that improve the second
         if S[i, 1] < best:
             front.append(i)
             best = S[i, 1]
-    return pd.DataFrame({"alpha1": P[front, 0], "alpha2": P[front, 1], a: V[front, 0], b: V[front, 1]})
+    return np.array(front, int)
