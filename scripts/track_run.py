@@ -10,6 +10,7 @@ from wpfts.profiles import read_profile
 from wpfts.track.irregularities import read_irregularities_h5
 from wpfts.vehicle.run import prepare_track_run
 from wpfts.vehicle.simulate import write_run
+from wpfts.vehicle.step_limit import creep_step_warning
 
 
 def main(snakemake, log):
@@ -36,6 +37,8 @@ def main(snakemake, log):
             stored = res.stored(as_written=True, only=REQUIRED)
             stored.attrs.update(attrs)
             write_track_objectives(snakemake, stored, f"the track run of {snakemake.wildcards.pid}", log)
+    if warning := creep_step_warning(res.meta):
+        log.warning("%s: %s", wheel.name, warning)
     log.info("stages: %s", stage.summary())
     log.info(
         "%s: %s (%s); %.0f s simulated in %.1f s wall (kernel load %.2f s before it), real-time factor %.1f",

@@ -330,6 +330,25 @@ def test_step_too_large_for_the_creep_forces_is_refused(model, wrt):
     dec.run(duration=1.0)  # still above the limit: runs
 
 
+def test_creep_step_over_a_run_is_the_centred_one_on_a_straight_track(model, wrt):
+    """The creep forces' λ·dt over a run, from the patches the run had (:mod:`wpfts.vehicle.step_limit`), is on
+    a straight track without irregularities the centred wheelset's at the static load, the check before a run:
+    the two computations agree within 1 % (the patches' loads move by the car body's settling only)."""
+    from wpfts.vehicle.step_limit import creep_step_warning, creep_steps
+
+    dt = RunSettings().dt
+    sim = Simulation(model, wrt, track_arrays(None, None, 300.0), V200, settings=RunSettings(dt=dt))
+    res = sim.run()
+    steps = creep_steps(res, model, wrt, sim.settings)
+    centred = sim.creep_rate / V200 * dt
+    assert steps.shape == res.t.shape and 0.3 < centred < 0.4
+    assert np.all(np.abs(steps / centred - 1) < 0.01)
+    assert res.meta["creep_step_p999"] == pytest.approx(np.quantile(steps, 0.999), rel=1e-12)
+    assert creep_step_warning(res.meta) is None
+    # a run above the limit is told, naming the setting
+    assert "vehicle.dt_s" in creep_step_warning({**res.meta, "creep_step_p999": 1.3, "creep_step_max": 1.5})
+
+
 def test_derailment_and_bad_track_are_reported(wrt):
     ws = single_wheelset()
     sim = Simulation(ws, wrt, track_arrays(None, None, 100.0), 10.0, settings=RunSettings(dt=1e-4))

@@ -367,7 +367,7 @@ def test_a_run_that_derails_is_run_again_at_a_finer_step():
     def prepare(stable_below):  # a stand-in whose runs fail above a step
         def make(dt):
             status = "ok" if dt <= stable_below else "derailed"
-            return SimpleNamespace(run=lambda: SimpleNamespace(status=status, reason=f"at {dt}"))
+            return SimpleNamespace(run=lambda: SimpleNamespace(status=status, reason=f"at {dt}", meta={}))
 
         return make
 
@@ -396,7 +396,7 @@ def test_a_run_that_derails_is_run_again_at_a_finer_step():
         def make(dt):
             if dt > limit:
                 raise StepTooLarge(f"wear.dt_s = {dt:g} s is too large")
-            return SimpleNamespace(run=lambda: SimpleNamespace(status="ok", reason=f"at {dt}"))
+            return SimpleNamespace(run=lambda: SimpleNamespace(status="ok", reason=f"at {dt}", meta={}))
 
         return make
 
@@ -404,6 +404,22 @@ def test_a_run_that_derails_is_run_again_at_a_finer_step():
     assert (res.status, dt, why) == ("ok", 2.5e-4, None) and "refused" in said[-2]
     with pytest.raises(StepTooLarge, match="too large"):
         run_refined(refused_above(1e-4), 1e-3, log=said.append)
+
+    # the creep forces' λ·dt over the run above the step limit: again at the step that brings it to the limit,
+    # taken as it is (the limit has its margin); a run of the loop reports it as its creep_step_p999
+    def creep_rate(lam):  # runs whose creep forces damp at lam (1/s): λ·dt = lam·dt
+        def make(dt):
+            meta = {"creep_step_p999": lam * dt}
+            return SimpleNamespace(run=lambda: SimpleNamespace(status="ok", reason=f"at {dt}", meta=meta))
+
+        return make
+
+    res, dt, why = run_refined(creep_rate(1340.0), 1e-3, log=said.append)  # 1.34 at 1 ms: 0.67 at 0.5 ms
+    assert (dt, why, res.meta["creep_step_p999"]) == (5e-4, None, 0.67) and "λ·dt is 1.34" in said[-1]
+    res, dt, why = run_refined(creep_rate(2200.0), 1e-3, log=said.append)  # 2.2 at 1 ms: straight to 0.25 ms
+    assert (dt, why) == (2.5e-4, None) and said[-1].endswith("again at 0.00025 s")
+    res, dt, why = run_refined(creep_rate(5e4), 1e-3, log=said.append)  # beyond the finest step: taken there
+    assert dt == FINEST_STEP_S and "λ·dt is 6.25" in why
 
 
 def test_a_resumed_loop_knows_the_crossing_a_finer_step_confirmed():

@@ -357,6 +357,14 @@ def _configured_run(args):
     return cfg, wheel, sim
 
 
+def _warn_step(res) -> None:
+    """Say on stderr when the run's creep forces exceeded the step limit (:mod:`wpfts.vehicle.step_limit`)."""
+    from wpfts.vehicle.step_limit import creep_step_warning
+
+    if warning := creep_step_warning(res.meta):
+        print(f"warning: {warning}", file=sys.stderr)
+
+
 def _cmd_simulate(args) -> int:
     from pathlib import Path
 
@@ -371,6 +379,7 @@ def _cmd_simulate(args) -> int:
     progress(f"track run over {sim.available:.0f} m")
     res = sim.run()
     progress(f"track run {res.status}: {res.t[-1]:.1f} s simulated; {_rtf(res)}; writing {out}")
+    _warn_step(res)
     write_run(res, out, attrs={"profile": wheel.name, "rail": args.rail})
     print(
         f"{wheel.name} on {args.rail}: {res.status} ({res.reason}); {res.t[-1]:.1f} s simulated over "
@@ -416,6 +425,7 @@ def _cmd_evaluate(args) -> int:
     progress(f"track run over {sim.available:.0f} m")
     res = sim.run()
     progress(f"track run {res.status}: {res.t[-1]:.1f} s simulated; {_rtf(res)}")
+    _warn_step(res)
     obj = {c: None for c in OBJECTIVE_ORDER}
     status = res.status
     extra = {}

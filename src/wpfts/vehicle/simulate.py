@@ -17,7 +17,6 @@ import numpy as np
 from scipy.interpolate import CubicSpline
 
 from wpfts.contact.creep import MODEL_ID, POLACH_2005, check_table_nu, contact_law
-from wpfts.contact.kalker import kalker_coefficients
 from wpfts.dynamics import layout as K
 from wpfts.dynamics import rk4
 from wpfts.dynamics.arrays import ContactTable, TrackTable, VehicleArrays
@@ -30,6 +29,7 @@ from wpfts.vehicle.contact_table import WheelRailTable, static_penetration
 from wpfts.vehicle.equations import RigidModel
 from wpfts.vehicle.model import VehicleModel
 from wpfts.vehicle.parameters import G_ACC
+from wpfts.vehicle.step_limit import STEP_LIMIT, creep_rate_coefficient, creep_step_summary
 
 CONTACT_FIELDS = ("N", "Fx", "Fy", "Mz", "xi", "eta", "spin", "s_wheel", "a", "b", "Tgamma", "Q", "Y")
 CONTACT_UNITS = ("N", "N", "N", "N m", "1", "1", "1/m", "m", "m", "m", "N", "N", "N")
@@ -147,7 +147,7 @@ class RunSettings:
     output_hz: float = 500.0
     y_max: float = 0.0149  # m: lateral displacement beyond which the run counts as derailed (table edge)
     v_min: float = 0.5
-    max_creep_step: float = 1.0  # largest creep damping rate × dt of a run (RK4 is stable to 2.79)
+    max_creep_step: float = STEP_LIMIT  # largest creep damping rate × dt of a run (RK4 is stable to 2.79)
 
     def check(self):
         if self.creep_model not in MODEL_ID:
@@ -299,32 +299,6 @@ def run_law(settings: RunSettings):
         settings.traction_bound,
         polach_set(ext) if ext else None,
     )
-
-
-def creep_rate_coefficient(model: VehicleModel, wrt: WheelRailTable, settings: RunSettings) -> float:
-    """C (m/s²) of the fastest creep-force decay of the wheelsets, rate λ = C / V (1/s).
-
-    In the linear (Kalker) limit the creep forces of the centred wheelset at the static load act as dampers:
-    laterally 2·G·a·b·C22 / V on the wheelset mass, in yaw 2·G·a·b·C11·b0² / V on its yaw inertia and about
-    the axle 2·G·a·b·C11·r0² / V on its polar inertia — the fastest eigenvalues of the wheelset's creep
-    dynamics (the last is the fastest, about 3.3 times the yaw one for the benchmark wheelset). The explicit RK4
-    step needs λ·dt well below 2.79
-    (its stability limit on the real axis); a nonlinear creep law only saturates, so a too large step shows
-    as a spurious, bounded oscillation rather than a divergence — hence the check before a run."""
-    i0 = int(np.argmin(np.abs(wrt.y)))
-    c3 = model.wheel_load ** (1.0 / 3.0)
-    C = 0.0
-    for side in range(2):
-        c = wrt.ctab[i0, side, 0]
-        a, b = c3 * c[K.CT_A1], c3 * c[K.CT_B1]
-        c11, c22, _, _ = kalker_coefficients(a, b, settings.nu)
-        k11, k22 = settings.G * a * b * c11, settings.G * a * b * c22
-        for w in model.ws:
-            m, Iy, Iz = model.bodies[w, K.B_MASS], model.bodies[w, K.B_IY], model.bodies[w, K.B_IZ]
-            C = max(C, 2 * k22 / m, 2 * k11 * c[K.CT_ARM] ** 2 / Iz)
-            if model.bodies[w, K.B_PITCH] == K.PITCH_ROTOR:  # the rotation about the axle: 2·k11·r² / Iy
-                C = max(C, 2 * k11 * c[K.CT_R] ** 2 / Iy)
-    return float(C)
 
 
 class Simulation:
@@ -501,7 +475,9 @@ class Simulation:
             reason = f"diverged at t = {self.t:.3f} s: the state became non-finite (step {st_.dt:g} s too large?)"
         elif status == K.TOO_SLOW:
             reason = f"stopped at t = {self.t:.3f} s: speed fell below {st_.v_min} m/s"
-        return self._result(rec[:j], wall, STATUS[status], reason)
+        res = self._result(rec[:j], wall, STATUS[status], reason)
+        res.meta.update(creep_step_summary(res, self.model, self.wrt, st_))  # the step limit over the run, §15
+        return res
 
     def _warm_up(self, rec) -> float:
         """Compile the integrator (or load it from numba's cache) before the clock starts: a call of zero
