@@ -59,10 +59,13 @@ def _wheelset_inertia(model):
 
 def creep_rate_coefficient(model, wrt, settings) -> float:
     """C (m/s²) of the fastest creep-force damping of the centred wheelsets at the static wheel load, rate
-    λ = C / V (1/s): the check before a run (``Simulation._check_step``)."""
+    λ = C / V (1/s): the check before a run (``Simulation._check_step``). Each wheel's first patch carries the
+    whole wheel load; where a worn profile has two at the centred position, the load they share is not known
+    before the run (the check over the run, :func:`creep_steps`, takes the patches as they were)."""
     i0 = int(np.argmin(np.abs(wrt.y)))
     c = wrt.ctab[i0]  # (side, slot, field) of the centred position
     present = c[..., K.CT_PRESENT] > 0.5
+    present[:, 1:] = False  # the first patch of each wheel at the whole wheel load (a second one would share it)
     nw = len(model.ws)
 
     def every_wheelset(values):  # (1, wheelset, side, slot): the same centred patches on every wheelset
