@@ -33,6 +33,7 @@ UNITS = {
     "Sh_mm": "mm",
     "Sd_mm": "mm",
     "qR_mm": "mm",
+    "creep_step_p999": "1",
     **{k: TRACK_UNITS[k] for k in ("wt_spin", "wf_spin", "Nmv_bogie1", "Nmv_centre", "Nmv_bogie2")},
 }
 
