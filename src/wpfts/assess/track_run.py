@@ -162,9 +162,9 @@ def track_row(
     run: StoredRun, static_wheel_load: float, *, include_spin: bool = False, name: str = "run", pre: tuple | None = None
 ) -> dict:
     """One profile's row of track-run results, as the objective table holds it: the run's ``status`` and
-    ``reason`` (its attributes), its creep forces' ``creep_step_p999`` and :func:`track_objectives` — every column of :data:`UNITS` NaN when the run did
-    not complete (derailed, diverged), never a number from part of a run. The workflow's rule
-    ``track_objectives`` and ``wpfts evaluate`` both build their row here."""
+    ``reason`` (its attributes), its creep forces' ``creep_step_p999`` and :func:`track_objectives` — every
+    column of :data:`UNITS` NaN when the run did not complete (derailed, diverged), never a number from part
+    of a run. The workflow's rule ``track_objectives`` and ``wpfts evaluate`` both build their row here."""
     status, reason = str(run.attrs.get("status", "ok")), str(run.attrs.get("reason", ""))
     # how near the run's step came to the creep forces' step limit (wpfts.vehicle.step_limit; > 1: the result
     # depends on the step), NaN for a run file written before 2026-12-21
