@@ -422,6 +422,21 @@ def test_a_run_that_derails_is_run_again_at_a_finer_step():
     assert dt == FINEST_STEP_S and "λ·dt is 6.25" in why
 
 
+def test_a_state_starts_at_the_step_its_predecessors_creep_forces_allow():
+    """A flange-wearing loop's states need a finer step than the loop's base for their creep forces (docs/model.md
+    §15, §18); each state starts at the halving of the base step the previous state's creep rate allows, and
+    at the base step again once the rate allows it."""
+    from wpfts.wear.run import FINEST_STEP_S, first_step
+
+    base = 1e-3
+    assert first_step(base, None) == first_step(base, {}) == base
+    assert first_step(base, {"run_dt_s": 5e-4, "creep_step_p999": 0.4}) == base  # 0.8 at the base step
+    assert first_step(base, {"run_dt_s": 5e-4, "creep_step_p999": 0.67}) == 5e-4  # 1.34 at the base step
+    assert first_step(base, {"run_dt_s": 1e-3, "creep_step_p999": 2.71}) == 2.5e-4
+    assert first_step(base, {"run_dt_s": 2.5e-4, "creep_step_p999": 1.36}) == FINEST_STEP_S  # 5.4: beyond it
+    assert first_step(base, {"run_dt_s": 1e-3, "creep_step_p999": float("nan")}) == base  # a row without it
+
+
 def test_a_resumed_loop_knows_the_crossing_a_finer_step_confirmed():
     """The loop confirms the first running instability at a finer step and no later one; a loop resumed from
     its checkpoint finds that state in the rows (each records its run's step), so it does not confirm another."""

@@ -53,6 +53,7 @@ UNITS = {
     "sumY_rms_limit_kN": "kN",
     "run_status": "",
     "run_dt_s": "s",
+    "creep_step_p999": "1",
     "step_km": "km",
     "max_rate_mm_per_10000km": "mm/10000km",
     "smoothing_factor": "1",
@@ -152,9 +153,11 @@ def smoothed_rate(rw: RunWear, settings: WearSettings) -> tuple[np.ndarray, floa
     return d / (rw.distance * 1e-3), factor
 
 
-def _run_step(res) -> float:
-    """The integration step of a state's run, s (NaN for a run that does not say: a test's stand-in)."""
-    return float(getattr(res, "meta", {}).get("dt", np.nan))
+def _run_row(res) -> dict:
+    """A state's row of its run: its integration step, s, and its creep forces' step figure (NaN for a run that
+    does not say: a test's stand-in)."""
+    meta = getattr(res, "meta", {})
+    return {"run_dt_s": float(meta.get("dt", np.nan)), "creep_step_p999": float(meta.get("creep_step_p999", np.nan))}
 
 
 def _state_row(km, step, profile, measure, run, depth, dsig, extra) -> dict:
@@ -221,7 +224,7 @@ def wear_evolution(
                     None,
                     depth if depth is not None else np.zeros(0),
                     1e-4,
-                    {"run_status": res.status, "run_dt_s": _run_step(res)},
+                    {"run_status": res.status, **_run_row(res)},
                 )
             )
             break
@@ -233,7 +236,7 @@ def wear_evolution(
         rate, factor = smoothed_rate(rw, settings)  # m per km
         extra = {
             "run_status": "ok",
-            "run_dt_s": _run_step(res),
+            **_run_row(res),
             "max_rate_mm_per_10000km": float(rate.max() * 1e7),
             "smoothing_factor": factor,
         }

@@ -149,6 +149,18 @@ def run_refined(prepare, dt: float, log=print, finest: float = FINEST_STEP_S, su
     return res, dt, why
 
 
+def first_step(base_dt: float, previous: dict | None, finest: float = FINEST_STEP_S) -> float:
+    """The step a state's run starts at: the loop's ``base_dt``, or, after a state (its row ``previous``:
+    ``run_dt_s``, ``creep_step_p999``) whose creep forces were too stiff for it, the halving of ``base_dt`` that
+    the previous state's creep rate allows. The profile moves by 0.1 mm a step, its creep rate with it: a
+    flange-wearing loop would otherwise run nearly every state at the base step first only to refine it."""
+    p, dt = (previous or {}).get("creep_step_p999", np.nan), (previous or {}).get("run_dt_s", np.nan)
+    at_base = p / dt * base_dt if p > 0 and dt > 0 else 0.0  # the previous state's λ·dt at the base step
+    if not at_base > STEP_LIMIT:
+        return base_dt
+    return max(base_dt / 2.0 ** np.ceil(np.log2(at_base / STEP_LIMIT)), finest)
+
+
 def confirmed_states(rows: list, base_dt: float, limit_kN: float) -> list[str]:
     """The states of ``rows`` (a loop's, or its checkpoint's) whose running instability above ``limit_kN`` held
     at a step finer than the loop's ``base_dt``: a resumed loop does not confirm a later crossing again."""
@@ -248,9 +260,9 @@ def configured_wear(
     base_dt = float(vehicle.get("dt_s", 5e-4))
     limit_kN = instability_limit(q0) * 1e-3
     # the first state whose running instability a finer step confirmed: later ones are not confirmed again
-    confirmed = (
-        confirmed_states([r for r in resume.rows if r["step"] < resume.step], base_dt, limit_kN) if resume else []
-    )
+    done = [r for r in resume.rows if r["step"] < resume.step] if resume else []  # the rows a resume keeps
+    confirmed = confirmed_states(done, base_dt, limit_kN)
+    previous = dict(done[-1]) if done else {}  # the last state's run: where the next one starts (first_step)
 
     def unstable(res):
         """A reason to confirm a run at a finer step: its EN 14363 running instability above the limit (the
@@ -266,7 +278,8 @@ def configured_wear(
             return prepare_track_run(profile, track_params, track_cfg, irregularities, contact, veh, geometry)
 
         try:
-            res, dt, why = run_refined(prepare, base_dt, log=lambda m: log(f"{profile.name}: {m}"), suspect=unstable)
+            start = first_step(base_dt, previous)
+            res, dt, why = run_refined(prepare, start, log=lambda m: log(f"{profile.name}: {m}"), suspect=unstable)
         except StepTooLarge as e:  # refused even at the finest step: name the loop's own steps
             raise StepTooLarge(
                 f"{profile.name}: {e} (the wear loop's runs take wear.dt_s, null: vehicle.dt_s, refined down to "
@@ -274,6 +287,7 @@ def configured_wear(
             ) from e
         if dt < base_dt and res.status == "ok" and why:
             confirmed.append(profile.name)
+        previous.update(run_dt_s=dt, creep_step_p999=res.meta.get("creep_step_p999", np.nan))
         return res
 
     def on_step(h):
