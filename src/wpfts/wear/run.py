@@ -107,7 +107,7 @@ def run_refined(prepare, dt: float, log=print, finest: float = FINEST_STEP_S, su
       and ran at 0.5 ms with a ΣY RMS of 48 kN, at 0.25 ms with 4.9 kN);
     * the creep forces' λ·dt over the run, from the patches it had, is above the step limit 1 for more than
       0.1 % of its samples (``creep_step_p999``, :mod:`wpfts.vehicle.step_limit`; a worn flank in flange
-      contact: R3 of docs/model.md §18 at 3000 km ran at 1 ms with 1.34 and wore its flange 14 % slower than at
+      contact: R3 of docs/model.md §18 at 3000 km ran at 1 ms with 2.71 and wore its flange 14 % slower than at
       0.25 ms): again at the step that brings it to 1 (halved as often as needed), taken as it is.
 
     Returns (run result, the step it took, the doubt of that run: None, or the reason that held at the finest
