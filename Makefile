@@ -14,9 +14,10 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e '.[test]'
 	touch $(STAMP)
 
-## run: the paper's case on the default config (config/config.yaml)
+## run: the paper's case on the default config (config/config.yaml): snakemake --cores 2 through wpfts.launch, which
+## passes a SIGTERM on to the running jobs (a wear loop then stops at its next step, its checkpoint kept)
 run: $(STAMP)
-	$(BIN)/snakemake --cores $(CORES)
+	$(BIN)/python -m wpfts.launch --cores $(CORES)
 
 ## resume: continue an interrupted run (README "If a run is interrupted"): unlocks only when no other snakemake
 ## runs in this directory, removes the temporary files of killed jobs, then re-runs what is incomplete;

@@ -8,6 +8,8 @@ from contextlib import contextmanager
 
 import psutil
 
+from wpfts.stopping import StopRequested
+
 
 class Stages:
     """Wall time per named stage of a job, logged at its end (``with stage("integration"): ...``)."""
@@ -51,6 +53,9 @@ def run(snakemake, main):
     t0 = time.perf_counter()
     try:
         main(snakemake, log)
+    except StopRequested as e:  # a long job stopped on request at a step boundary: no output is declared done
+        log.warning("rule %s stopped on request: %s", snakemake.rule, e)
+        sys.exit(e.exit_code)
     except Exception:
         log.error("rule %s failed:\n%s", snakemake.rule, traceback.format_exc())
         raise

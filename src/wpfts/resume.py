@@ -5,6 +5,16 @@ jobs killed while writing, temporary ``.*.part*`` files beside the results (neve
 writer renames its file into place only when complete, :func:`wpfts.files.atomic_path`). Unlocking while
 another Snakemake still runs in the same directory would let two runs write the same files, so this
 module unlocks only when no other Snakemake process has this directory as its working directory.
+
+A job killed while it runs leaves Snakemake's incomplete marker on its outputs (``.snakemake/incomplete/``),
+and ``--rerun-incomplete`` re-runs it, but Snakemake 9.27 looks at the markers only for the jobs of the DAG
+it first builds: a job that enters the DAG later, through an input function on a checkpoint (here every
+rule of the recommended profiles, the wear jobs among them), is not re-run if its outputs exist, whatever
+its marker says (a minimal workflow shows it: a rule behind a checkpoint that writes its output, sleeps,
+and is killed; docs/architecture.md). So before it continues, this module removes the files its markers
+name (:func:`killed_outputs`): a missing output is re-run by every Snakemake. Every rule writes its outputs
+only when it is done (a wear loop keeps its progress in its checkpoint, never in an output), so a marked
+output is at most a leftover, never a result.
 """
 
 from __future__ import annotations
@@ -12,7 +22,10 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+from base64 import urlsafe_b64decode
 from pathlib import Path
+
+from wpfts.launch import run_forwarding, snakemake_executable
 
 #: the temporary files of :func:`wpfts.files.atomic_path`: ``.<stem>.<random>.part<suffix>``
 PART_GLOB = ".*.part*"
@@ -73,11 +86,59 @@ def remove_stale_parts(root: str | os.PathLike, directory: str | os.PathLike = "
     return parts
 
 
+def _decoded(parts: list[str]) -> str | None:
+    """The file name of Snakemake's record path ``parts`` (urlsafe base64, long names split in segments of
+    which all but the last start with ``@``), or None if it is not one."""
+    try:
+        return urlsafe_b64decode("".join(p[1:] if p.startswith("@") else p for p in parts)).decode()
+    except (ValueError, UnicodeDecodeError):
+        return None
+
+
+def killed_outputs(directory: str | os.PathLike = ".") -> list[Path]:
+    """The outputs that Snakemake's incomplete markers in ``directory`` name (jobs started and never
+    finished: killed, or still running), as paths under ``directory``; those that exist only."""
+    root = Path(directory)
+    marks = root / ".snakemake" / "incomplete"
+    found = []
+    for f in sorted(marks.rglob("*")) if marks.is_dir() else []:
+        if not f.is_file() or f.name == "migration_underway":
+            continue
+        name = _decoded(list(f.relative_to(marks).parts))
+        if name is None:
+            continue
+        path = Path(name) if Path(name).is_absolute() else root / name
+        if path.is_file():
+            found.append(path)
+    return found
+
+
+def remove_killed_outputs(directory: str | os.PathLike = ".") -> list[Path]:
+    """Remove :func:`killed_outputs`, but only while no other Snakemake runs in ``directory`` (its running
+    jobs' outputs are marked too). Returns the files removed."""
+    if running_snakemake(directory):
+        return []
+    files = killed_outputs(directory)
+    for f in files:
+        f.unlink(missing_ok=True)
+    return files
+
+
+def workdir(args: list[str]) -> Path:
+    """The workflow's directory: ``--directory``/``-d`` of the Snakemake arguments, else the current one."""
+    for i, a in enumerate(args[:-1]):
+        if a in ("--directory", "-d"):
+            return Path(args[i + 1])
+    return Path(".")
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Unlock (only if no other Snakemake runs here), remove stale temporary files, continue the run."""
+    """Unlock (only if no other Snakemake runs here), remove stale temporary files and the outputs of killed
+    jobs, continue the run (stop requests passed on to its jobs, :mod:`wpfts.launch`)."""
     args = list(sys.argv[1:] if argv is None else argv)
-    snakemake = str(Path(sys.executable).parent / "snakemake")
-    others = running_snakemake(".")
+    snakemake = snakemake_executable()
+    where = workdir(args)
+    others = running_snakemake(where)
     if others:
         print(
             f"wpfts resume: another Snakemake runs in this directory (pid {', '.join(map(str, others))}); "
@@ -86,10 +147,17 @@ def main(argv: list[str] | None = None) -> int:
         )
         return 2
     subprocess.run([snakemake, "--unlock", *args], check=True, stdout=subprocess.DEVNULL)
-    parts = remove_stale_parts("results")
+    parts = remove_stale_parts(where / "results", where)
     if parts:
         print(f"wpfts resume: removed {len(parts)} temporary file(s) of interrupted jobs", file=sys.stderr)
-    return subprocess.run([snakemake, "--rerun-incomplete", *args]).returncode
+    killed = remove_killed_outputs(where)
+    if killed:
+        print(
+            f"wpfts resume: removed {len(killed)} output(s) of killed jobs, to be made again: "
+            + ", ".join(str(f.relative_to(where)) for f in killed),
+            file=sys.stderr,
+        )
+    return run_forwarding([snakemake, "--rerun-incomplete", *args])
 
 
 if __name__ == "__main__":

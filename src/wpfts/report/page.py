@@ -260,6 +260,7 @@ def _weight_cases(inp: ReportInputs, ver, objs) -> list[str]:
 WEAR_COLUMNS = (
     "pid",
     "status",
+    "state",
     "km",
     "max_depth_mm",
     "Sh_mm",
@@ -276,8 +277,22 @@ WEAR_COLUMNS = (
 def _wear(table_csv, figure) -> list[str]:
     """The paper's Case I check: predicted shape stability against simulated long-term wear."""
     wt = pd.read_csv(table_csv, comment="#")
+    short = wt[~wt["final"].astype(bool)] if "final" in wt.columns else wt.iloc[:0]
+    warn = (
+        [
+            f"<p style='color:#a00'><b>Not final:</b> {len(short)} of {len(wt)} loops did not reach the configured "
+            "mileage; their rows and curves are where each loop ended (state), not the result at that mileage: "
+            + "; ".join(f"{html.escape(str(r.pid))}: {html.escape(str(r.state))}" for r in short.itertuples())
+            + ".</p>"
+        ]
+        if len(short)
+        else []
+    )
+    if "state" in wt.columns:
+        wt = wt.assign(state=wt["state"].fillna(""))
     return [
         "<h2>Long-term wear of the baseline and the recommendations (the paper's Fig. 14)</h2>",
+        *warn,
         "<p>Each profile worn on the virtual track with its profile updated as it wears (docs/model.md "
         "§18; Jendel's dry map, which wears about 15 times faster than the published field rate, so the "
         "depths and mileages compare the profiles with each other, not with the field). CCI_new is the "

@@ -67,28 +67,35 @@ def plot_wear(new, worn, depth_csv, evo: pd.DataFrame, summary: dict, path, titl
     save(fig, path)
 
 
-def plot_wear_comparison(curves: dict, table: pd.DataFrame, path) -> None:
+def comparison_label(pid: str, row) -> str:
+    """A profile's legend entry in Fig. 14: its pid, and for a loop that did not reach the configured mileage
+    (``row.final`` false) what it is instead, so that it is never read as the result at that mileage."""
+    return pid if bool(row["final"]) else f"{pid} — NOT FINAL: {row['state']}"
+
+
+def plot_wear_comparison(curves: dict, table: pd.DataFrame, path, total_km: float) -> None:
     """Fig. 14: the wear depth across the profile at the end for every profile worn; the reprofiling mileage.
-    A loop that ended before the others (its status, e.g. a profile update that failed) says so in both."""
+    A loop that did not reach ``total_km`` (``table.final`` false: stopped, reprofiled, a run that failed)
+    is drawn dashed and says what it is in the legend and on its bar."""
     fig, (ax, bx) = new_figure(2, 1, height=7.0, width=8.5)
-    total = float(table.km.max())
+    total = float(total_km)
     end = table.set_index("pid")
     for k, (pid, (depth, _)) in enumerate(curves.items()):
-        km, status = float(end.km[pid]), end.status[pid]
-        label = pid if km >= total - 1e-6 else f"{pid} (to {km:.0f} km: {status})"
+        row = end.loc[pid]
         kw = {"lw": 1.4, "color": "k"} if pid == "baseline" else {"lw": 0.8, "color": f"C{k % 10}"}
-        _depth_panel(ax, depth, label, **kw)
+        _depth_panel(ax, depth, comparison_label(pid, row), ls="-" if bool(row["final"]) else "--", **kw)
     ax.set_xlim(-45, 45)
     ax.legend(fontsize=6, ncol=2)
-    ax.set_title(f"a  wear depth at the end of each loop ({total:.0f} km unless marked)", fontsize=8, loc="left")
+    ax.set_title(f"a  wear depth at the end of each loop ({total:.0f} km unless NOT FINAL)", fontsize=8, loc="left")
     rk = table.reprofiling_km.astype(float)
     x = np.arange(len(table))
     bx.bar(x, np.where(np.isfinite(rk), rk, table.km) * 1e-3, color=["C3" if np.isfinite(v) else "0.7" for v in rk])
-    for i, (v, km, status) in enumerate(zip(rk, table.km.astype(float), table.status)):
+    for i, (v, km, status, final) in enumerate(zip(rk, table.km.astype(float), table.status, table.final)):
         if np.isfinite(v) and v < 0.02 * total:  # a limit crossed (almost) at once: no visible bar
             bx.annotate(f"{v:.0f} km", (i, 0), xytext=(0, 2), textcoords="offset points", ha="center", fontsize=6)
-        elif km < total - 1e-6:
-            bx.annotate(status, (i, km * 1e-3), xytext=(0, 2), textcoords="offset points", ha="center", fontsize=5)
+        elif not bool(final):
+            at = (i, km * 1e-3)
+            bx.annotate(f"not final: {status}", at, xytext=(0, 2), textcoords="offset points", ha="center", fontsize=5)
     bx.set_xticks(x, table.pid, rotation=60, ha="right", fontsize=6)
     bx.set_ylabel("reprofiling mileage (1000 km)")
     bx.set_title(

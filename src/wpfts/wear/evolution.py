@@ -30,6 +30,7 @@ import pandas as pd
 from wpfts.assess.table import EXTRA_OBJECTIVES
 from wpfts.errors import InputError
 from wpfts.profiles.profile import Profile
+from wpfts.stopping import signal_name
 from wpfts.wear.archard import RunWear, WearLaw, run_wear
 from wpfts.wear.update import smooth_wear, worn_profile
 
@@ -133,7 +134,8 @@ class WearHistory:
     sigma: np.ndarray
     depth: np.ndarray
     final: Profile
-    status: str = "ok"
+    #: ``running`` until the loop ends: ``ok`` only at ``total_km`` (:func:`wear_evolution`)
+    status: str = "running"
     reason: str = ""
     wall_time: float = 0.0
     #: the mileage and step of ``final``
@@ -178,7 +180,7 @@ def _start(wheel: Profile, resume: WearHistory | None) -> WearHistory:
     if resume is None or resume.step == 0:
         return WearHistory([], {}, np.zeros(0), np.zeros(0), wheel)
     rows = [r for r in resume.rows if r["step"] < resume.step]
-    return dataclasses.replace(resume, rows=rows, saved=dict(resume.saved), status="ok", reason="")
+    return dataclasses.replace(resume, rows=rows, saved=dict(resume.saved), status="running", reason="")
 
 
 def wear_evolution(
@@ -192,6 +194,7 @@ def wear_evolution(
     log=print,
     resume: WearHistory | None = None,
     stop=None,
+    stop_requested=None,
 ) -> WearHistory:
     """Wear ``wheel`` over ``settings.total_km``, from 0 km or from the history ``resume`` (a checkpoint of
     the same wheel and settings, :mod:`wpfts.wear.checkpoint`).
@@ -201,7 +204,10 @@ def wear_evolution(
     ``on_step(history)`` is called after every step (to write what is done so far); ``stop(rows)``, if given,
     after every measured state: a reason (str) ends the loop there with status ``reprofiled`` (the wheel would
     be reprofiled; ``wear.stop_at_reprofiling``). A run that does not complete, or a profile that cannot be
-    worn further, ends the loop with its status, keeping the steps done.
+    worn further, ends the loop with its status, keeping the steps done. ``stop_requested()``, if given, is
+    asked before every state's run (after the previous step's ``on_step``): a signal number ends the loop
+    there with status ``stopped`` (:mod:`wpfts.stopping`). The status is ``ok`` only when the loop reached
+    ``settings.total_km``.
     """
     t0 = time.perf_counter()
     hist = _start(wheel, resume)
@@ -210,6 +216,9 @@ def wear_evolution(
     sigma, depth = (hist.sigma, hist.depth) if hist.sigma.size else (None, None)
     targets = sorted(set(settings.save_km) | {settings.total_km})
     while True:
+        if stop_requested is not None and (signum := stop_requested()) is not None:
+            hist.status, hist.reason = "stopped", f"at {km:.0f} km (step {step}) on {signal_name(signum)}"
+            break
         ts = time.perf_counter()
         res = simulate(profile)
         run = res.stored() if res.status == "ok" else None
@@ -245,9 +254,11 @@ def wear_evolution(
         if why:
             hist.status, hist.reason = "reprofiled", f"at {km:.0f} km: {why}"
             break
-        if km >= settings.total_km - 1e-9 or step >= settings.max_steps:
-            if step >= settings.max_steps and km < settings.total_km - 1e-9:
-                hist.status, hist.reason = "max_steps", f"{step} steps reached at {km:.0f} km"
+        if km >= settings.total_km - 1e-9:
+            hist.status, hist.reason = "ok", ""
+            break
+        if step >= settings.max_steps:
+            hist.status, hist.reason = "max_steps", f"{step} steps reached at {km:.0f} km"
             break
         if not rate.max() > 0:
             hist.status, hist.reason = "no wear", f"the run on the profile at {km:.0f} km wears nothing"
@@ -370,17 +381,32 @@ def reprofiling(rows: list, limits: dict, conicity_limit: float | None = None, h
     }
 
 
+def unfinished(summary: dict, total_km: float | None = None) -> str | None:
+    """None when ``summary`` (a loop's ``summary.json``) is a finished loop's at its mileage: status ``ok`` and
+    its last state at ``total_km`` (the configuration's, if given; else the summary's own ``total_km``).
+    Otherwise what it is, for a reader to flag or refuse instead of taking it as final: a loop that stopped
+    before its mileage for a reason of its own (``reprofiled``, ``max_steps``, ``run derailed``, …), one that
+    is still running or was stopped on request (a ``progress.json``), or one run to another mileage."""
+    status = summary.get("status", "missing")
+    reached = float(summary["km"][-1]) if summary.get("km") else 0.0
+    total = float(total_km if total_km is not None else summary.get("total_km", reached))
+    if status == "ok" and abs(reached - total) <= 1e-6:
+        return None
+    why = summary.get("reason") or ("a loop to another mileage" if status == "ok" else "")
+    return f"{status} at {reached:.0f} of {total:.0f} km" + (f" ({why})" if why else "")
+
+
 def wear_row(summary: dict, pid: str) -> dict:
     """The objective-table row of one profile's wear summary, with the :data:`EXTRA_OBJECTIVES` a weight case
     can name when every sample is worn (``wear.profiles: all``): ``wear_depth``, the largest wear depth at the
     end of the mileage (minimised), and ``reprofiling_km``, the mileage at which the first limit is crossed
     (maximised). A profile that crosses no limit within the mileage gets the mileage reached, with
     ``reprofiling_beyond`` true: a lower bound, so such profiles tie at the top. A loop that did not reach
-    the mileage (``status`` not ok) gives NaN objectives with its status and reason; one that ended at its
+    the mileage (:func:`unfinished`) gives NaN objectives with its status and reason; one that ended at its
     reprofiling (status ``reprofiled``, ``wear.stop_at_reprofiling``) keeps its ``reprofiling_km``, and its
     ``wear_depth`` is NaN (the mileage was not run)."""
     status = summary.get("status")
-    done = status == "ok"
+    done = unfinished(summary) is None
     beyond = summary.get("reprofiling_km") is None
     reached = float(summary["km"][-1]) if summary.get("km") else np.nan
     if done:
@@ -395,6 +421,36 @@ def wear_row(summary: dict, pid: str) -> dict:
         "wear_km": reached,
         "wear_status": summary.get("status", "missing"),
         "wear_reason": summary.get("reason", ""),
+    }
+
+
+def comparison_row(summary: dict, pid: str, total_km: float) -> dict:
+    """The row of the wear comparison (the paper's Fig. 14 table) of one profile's summary: the state at the
+    end, with ``final`` (the loop reached the configured ``total_km`` with status ok) and ``state`` (empty
+    when final, else what the loop is: :func:`unfinished`), so that no reader takes a loop stopped short of
+    its mileage for the result at that mileage."""
+    state = unfinished(summary, total_km)
+    last = {k: (summary[k][-1] if summary.get(k) else None) for k in ("km", "max_depth_mm", "Sh_mm", "Sd_mm")}
+    return {
+        "pid": pid,
+        "profile": summary.get("profile", ""),
+        "final": state is None,
+        "state": state or "",
+        "status": summary.get("status", "missing"),
+        "km": last["km"],
+        "steps": summary.get("steps"),
+        "max_depth_mm": last["max_depth_mm"],
+        "Sh_mm": last["Sh_mm"],
+        "Sd_mm": last["Sd_mm"],
+        "qR_mm": summary["qR_mm"][-1] if summary.get("qR_mm") else None,
+        "hollow_mm": summary["hollow_mm"][-1] if summary.get("hollow_mm") else None,
+        "conicity_3mm_new": summary["conicity_3mm"][0] if summary.get("conicity_3mm") else None,
+        "conicity_3mm_worn": summary["conicity_3mm"][-1] if summary.get("conicity_3mm") else None,
+        "CCI_new": summary["CCI"][0] if summary.get("CCI") else None,
+        "sumY_rms_kN_max": max((v for v in summary.get("sumY_rms_kN", []) if v is not None), default=None),
+        "reprofiling_km": summary.get("reprofiling_km"),
+        "reprofiling_reason": summary.get("reprofiling_reason", ""),
+        "wall_time_s": summary.get("wall_time_s"),
     }
 
 

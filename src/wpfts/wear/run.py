@@ -1,17 +1,21 @@
 """The long-term wear of one profile as configured, and its files — one builder for the CLI (``wpfts wear``)
 and the workflow (rule ``wear``).
 
-Files written into the output directory (each atomically, after every step, so an interrupted loop keeps
-the steps it did):
+Files written into the output directory, each atomically. While the loop runs, after every step, only
+``checkpoint.npz`` and ``progress.json`` (the summary so far, status ``running``; ``stopped`` after a stop
+on request): a loop killed at any moment leaves no file that reads as its result, and goes on from its
+checkpoint when run again. The results, once, when the loop has ended (``summary.json`` last, so that a
+directory with a summary holds the rest):
 
 * ``evolution.parquet`` (and ``evolution.csv``): one row per profile state against mileage (units in the
   Parquet metadata, :data:`wpfts.wear.evolution.UNITS`);
-* ``summary.json``: the series the CLI promises, the reprofiling mileage, the status, the wall time;
+* ``summary.json``: the series the CLI promises, the reprofiling mileage, the status (``ok`` only at the
+  configured mileage ``total_km``, :func:`wpfts.wear.evolution.unfinished`), the wall time;
 * ``worn.csv`` / ``worn.prw``: the profile at the end; ``worn_<km>km.csv`` / ``.prw`` at each saved mileage;
 * ``depth.csv``: the cumulative wear depth across the profile (arc length and lateral position of the new
   profile, mm);
 * ``checkpoint.npz``: the loop's state at full precision; a loop of the same wheel, configuration and code
-  goes on from it (after a kill, or to a longer mileage), :mod:`wpfts.wear.checkpoint`.
+  goes on from it (after a kill, a stop, or to a longer mileage), :mod:`wpfts.wear.checkpoint`.
 """
 
 from __future__ import annotations
@@ -33,6 +37,7 @@ from wpfts.geometry.layout import track_geometry
 from wpfts.profiles import write_profile
 from wpfts.profiles.dimensions import flange_dimensions, hollow_depth
 from wpfts.profiles.profile import Profile
+from wpfts.stopping import StopRequested, stop_requests
 from wpfts.tables import write_csv_table, write_parquet
 from wpfts.vehicle.parameters import static_wheel_load
 from wpfts.vehicle.run import prepare_track_run
@@ -171,8 +176,17 @@ def confirmed_states(rows: list, base_dt: float, limit_kN: float) -> list[str]:
     ]
 
 
+#: the summary of a loop still running (or stopped on request): not a result, never a declared output
+PROGRESS = "progress.json"
+
+
+def write_summary(summary: dict, path: Path) -> None:
+    with atomic_path(path) as tmp:
+        tmp.write_text(json.dumps(summary, indent=1))
+
+
 def write_history(hist: WearHistory, out: Path, summary: dict) -> None:
-    """The loop's files (module text) for what is done so far."""
+    """The loop's result files (module text), ``summary.json`` last."""
     out.mkdir(parents=True, exist_ok=True)
     df = pd.DataFrame(hist.rows)
     write_parquet(df, out / "evolution.parquet", {k: v for k, v in UNITS.items() if k in df.columns})
@@ -194,8 +208,7 @@ def write_history(hist: WearHistory, out: Path, summary: dict) -> None:
         "cumulative wear depth normal to the profile against its arc length from "
         "the first point (sigma) and the worn profile's lateral position y (EN 13715), mm",
     )
-    with atomic_path(out / "summary.json") as tmp:
-        tmp.write_text(json.dumps(summary, indent=1))
+    write_summary(summary, out / "summary.json")
 
 
 def reprofiling_of(rows: list, limits: dict, wear: dict) -> dict:
@@ -210,6 +223,7 @@ def summarise(hist: WearHistory, limits: dict, wear: dict, wall_time: float, nam
     doc.update(reprofiling_of(rows, limits, wear))
     doc.update(
         steps=max((int(r["step"]) for r in rows), default=0),
+        total_km=float(wear.get("total_km", 150000.0)),
         wall_time_s=wall_time,
         status=hist.status,
         reason=hist.reason,
@@ -234,10 +248,12 @@ def configured_wear(
     log=print,
     fresh: bool = False,
 ) -> dict:
-    """Wear ``wheel`` as configured; writes the files into ``out`` after every step; returns the summary.
+    """Wear ``wheel`` as configured; writes its checkpoint and progress into ``out`` after every step and its
+    results when it has ended (module text); returns the summary.
 
     The loop goes on from the checkpoint in ``out`` when it is of the same wheel, configuration and code
-    (:mod:`wpfts.wear.checkpoint`) unless ``fresh``."""
+    (:mod:`wpfts.wear.checkpoint`) unless ``fresh``. A SIGTERM or SIGINT stops it before its next state's run,
+    its checkpoint written and its results not: :class:`wpfts.stopping.StopRequested` is raised."""
     settings = WearSettings.from_config(wear, contact)
     vehicle = loop_vehicle(vehicle, wear)
     q0 = static_wheel_load(vehicle.get("parameters"))
@@ -291,8 +307,8 @@ def configured_wear(
         return res
 
     def on_step(h):
-        write_history(h, out, summarise(h, limits, wear, 0.0, wheel.name))
         save_checkpoint(out / CHECKPOINT, h, key, settings)
+        write_summary(summarise(h, limits, wear, h.wall_time, wheel.name), out / PROGRESS)
 
     def stop(rows):
         if not wear.get("stop_at_reprofiling", False):
@@ -306,18 +322,29 @@ def configured_wear(
 
     ext = contact.get("polach_extension")
     mu = float(polach_set(ext)[2] if ext else contact.get("mu", 0.3))  # the friction the runs use
-    hist = wear_evolution(
-        wheel,
-        simulate,
-        measure,
-        settings,
-        r0=track_params.get("r0_mm", 460.0) * 1e-3,
-        mu=mu,
-        on_step=on_step,
-        log=log,
-        resume=resume,
-        stop=stop,
-    )
+    out.mkdir(parents=True, exist_ok=True)
+    with stop_requests() as requested:
+        hist = wear_evolution(
+            wheel,
+            simulate,
+            measure,
+            settings,
+            r0=track_params.get("r0_mm", 460.0) * 1e-3,
+            mu=mu,
+            on_step=on_step,
+            log=log,
+            resume=resume,
+            stop=stop,
+            stop_requested=requested,
+        )
     summary = summarise(hist, limits, wear, hist.wall_time, wheel.name)
+    if hist.status == "stopped":  # the checkpoint of the last step stands; no result is written
+        write_summary(summary, out / PROGRESS)
+        raise StopRequested(
+            f"{wheel.name}: the wear loop stopped {hist.reason}; its checkpoint {out / CHECKPOINT} goes on from "
+            f"{hist.km:.0f} km when it is run again",
+            requested(),
+        )
     write_history(hist, out, summary)  # the checkpoint of the last step stands: a resume redoes the final state
+    (out / PROGRESS).unlink(missing_ok=True)
     return summary
