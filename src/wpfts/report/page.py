@@ -289,7 +289,7 @@ def _wear(table_csv, figure) -> list[str]:
         else []
     )
     if "state" in wt.columns:
-        wt = wt.assign(state=wt["state"].fillna(""))
+        wt = wt.assign(state=[v if isinstance(v, str) else "" for v in wt["state"]])
     return [
         "<h2>Long-term wear of the baseline and the recommendations (the paper's Fig. 14)</h2>",
         *warn,

@@ -396,7 +396,7 @@ def unfinished(summary: dict, total_km: float | None = None) -> str | None:
     return f"{status} at {reached:.0f} of {total:.0f} km" + (f" ({why})" if why else "")
 
 
-def wear_row(summary: dict, pid: str) -> dict:
+def wear_row(summary: dict, pid: str, total_km: float | None = None) -> dict:
     """The objective-table row of one profile's wear summary, with the :data:`EXTRA_OBJECTIVES` a weight case
     can name when every sample is worn (``wear.profiles: all``): ``wear_depth``, the largest wear depth at the
     end of the mileage (minimised), and ``reprofiling_km``, the mileage at which the first limit is crossed
@@ -404,9 +404,10 @@ def wear_row(summary: dict, pid: str) -> dict:
     ``reprofiling_beyond`` true: a lower bound, so such profiles tie at the top. A loop that did not reach
     the mileage (:func:`unfinished`) gives NaN objectives with its status and reason; one that ended at its
     reprofiling (status ``reprofiled``, ``wear.stop_at_reprofiling``) keeps its ``reprofiling_km``, and its
-    ``wear_depth`` is NaN (the mileage was not run)."""
+    ``wear_depth`` is NaN (the mileage was not run). ``total_km``: the configured mileage (None: the
+    summary's own)."""
     status = summary.get("status")
-    done = unfinished(summary) is None
+    done = unfinished(summary, total_km) is None
     beyond = summary.get("reprofiling_km") is None
     reached = float(summary["km"][-1]) if summary.get("km") else np.nan
     if done:
@@ -454,9 +455,10 @@ def comparison_row(summary: dict, pid: str, total_km: float) -> dict:
     }
 
 
-def wear_rows(summary_paths) -> pd.DataFrame:
-    """The :func:`wear_row` of every ``<pid>/summary.json`` (the workflow's ``wear/<pid>/``), one per pid."""
-    rows = [wear_row(json.loads(Path(p).read_text()), Path(p).parent.name) for p in summary_paths]
+def wear_rows(summary_paths, total_km: float | None = None) -> pd.DataFrame:
+    """The :func:`wear_row` of every ``<pid>/summary.json`` (the workflow's ``wear/<pid>/``), one per pid, at
+    the configured mileage ``total_km``."""
+    rows = [wear_row(json.loads(Path(p).read_text()), Path(p).parent.name, total_km) for p in summary_paths]
     return pd.DataFrame(
         rows, columns=["pid", *EXTRA_OBJECTIVES, "reprofiling_beyond", "wear_km", "wear_status", "wear_reason"]
     )
