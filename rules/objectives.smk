@@ -190,9 +190,6 @@ rule objective_table:
     output:
         parquet=f"{RES}/objectives/table.parquet",
         csv=f"{RES}/objectives/table.csv",
-    params:
-        # a worn sample counts only at this mileage (wear.profiles: all; else no parameter, no rerun trigger)
-        wear_total_km=config["wear"]["total_km"] if ALL_WORN else None,
     log:
         f"{LOGS}/objective_table.log",
     benchmark:

@@ -80,7 +80,6 @@ rule verification:
         f"{LOGS}/verification.log",
     params:
         limits=config["profiles"]["en15313_limits"],
-        wear_total_km=config["wear"]["total_km"] if ALL_WORN else None,
     script:
         "../scripts/verification.py"
 

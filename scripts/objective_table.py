@@ -23,7 +23,7 @@ def main(snakemake, log):
         "rd": _rows(snakemake.input.rd),
     }
     if snakemake.input.wear:  # wear.profiles: all, every sample's long-term wear
-        parts["wear"] = wear_rows(snakemake.input.wear, snakemake.params.wear_total_km)
+        parts["wear"] = wear_rows(snakemake.input.wear)
     t = objective_table(profiles, parts)
     units = table_units(t, {**TRACK_UNITS, **RD_UNITS})
     write_parquet(t, snakemake.output.parquet, units)

@@ -24,7 +24,7 @@ def main(snakemake, log):
         for part in (snakemake.input.cci, snakemake.input.stability, snakemake.input.rd):
             sim = sim.merge(_rows(part), on="pid", how="left")
         if snakemake.input.wear:  # wear.profiles: all: the recommendations' simulated long-term wear
-            sim = sim.merge(wear_rows(snakemake.input.wear, snakemake.params.wear_total_km), on="pid", how="left")
+            sim = sim.merge(wear_rows(snakemake.input.wear), on="pid", how="left")
     long, wide = [], []
     for _, r in recs.iterrows():
         pid = f"rec-{r.rid}"

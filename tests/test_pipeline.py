@@ -606,3 +606,186 @@ def test_weighing_the_long_term_wear_waits_for_every_sample_worn(tmp_path):
     assert jobs["wear"] == n and jobs["objective_table"] == 1
     r = smk(tmp_path, "-n", "--configfile", str(write_config(tmp_path, **{"weights.cases": cases})), check=False)
     assert r.returncode != 0 and "weighs reprofiling_km, wear_depth" in r.stdout + r.stderr
+
+
+#: the wear of the test case in six steps of about 0.6 s per profile (the test config's threshold gives one)
+FINE_WEAR = {"wear.threshold_mm": 0.01}
+WEAR_TARGET = "results/test/wear/comparison.csv"
+
+
+def _worn_copy(test_run, dst):
+    """The fixture's directory (results and Snakemake's records) copied to ``dst``, without the wear loops'
+    checkpoints (their files, not outputs), so that every checkpoint written there is this copy's."""
+    wd, _ = test_run
+    shutil.copytree(wd, dst, symlinks=True)
+    for f in dst.glob("results/test/wear/*/checkpoint.npz"):
+        f.unlink()
+    return dst
+
+
+def _start(workdir, *args, module=None):
+    """Snakemake (or ``python -m module``) in ``workdir`` in a process group of its own, output discarded."""
+    where = ["--snakefile", str(REPO / "Snakefile"), "--directory", str(workdir)]
+    head = [sys.executable, "-m", module] if module else [str(BIN / "snakemake")]
+    return subprocess.Popen(
+        [*head, *where, *args],
+        cwd=workdir,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
+
+
+def _first_checkpoint(workdir, p, newer_than=0.0, timeout=600.0):
+    """The wear directory whose checkpoint is first written after ``newer_than`` (a time stamp) while ``p``
+    runs, polled every 10 ms; None if ``p`` ends first."""
+    import time
+
+    t0 = time.time()
+    while p.poll() is None and time.time() - t0 < timeout:
+        for f in workdir.glob("results/test/wear/*/checkpoint.npz"):
+            try:
+                if f.stat().st_mtime > newer_than:
+                    return f.parent
+            except FileNotFoundError:  # renamed into place meanwhile
+                continue
+        time.sleep(0.01)
+    return None
+
+
+def _resume(workdir, cfg):
+    where = ["--snakefile", str(REPO / "Snakefile"), "--directory", str(workdir)]
+    return subprocess.run(
+        [sys.executable, "-m", "wpfts.resume", *where, "--cores", "2", WEAR_TARGET, "--configfile", str(cfg)],
+        cwd=workdir,
+        capture_output=True,
+        text=True,
+    )
+
+
+def _same_wear(ref, run):
+    """Every wear output of two runs equal, bit for bit but for the wall times and the .prw's date."""
+    base = Path("results/test/wear")
+    pids = sorted(d.name for d in (ref / base).iterdir() if d.is_dir())
+    assert pids and pids == sorted(d.name for d in (run / base).iterdir() if d.is_dir())
+    for pid in pids:
+        a, b = ref / base / pid, run / base / pid
+        sa, sb = (json.loads((d / "summary.json").read_text()) for d in (a, b))
+        assert sa.pop("wall_time_s") >= 0 and sb.pop("wall_time_s") >= 0 and sa == sb, pid
+        assert sa["status"] == "ok" and sa["steps"] >= 3, pid
+        for name in ("depth.csv", "worn.csv"):
+            assert (a / name).read_bytes() == (b / name).read_bytes(), f"{pid}/{name}"
+        ea, eb = (pd.read_parquet(d / "evolution.parquet").drop(columns="wall_time_s") for d in (a, b))
+        pd.testing.assert_frame_equal(ea, eb, check_exact=True, obj=f"{pid}/evolution.parquet")
+        assert not (b / "progress.json").exists()
+    ca, cb = (pd.read_csv(d / base / "comparison.csv", comment="#").drop(columns="wall_time_s") for d in (ref, run))
+    pd.testing.assert_frame_equal(ca, cb, check_exact=True)
+    return pids
+
+
+@pytest.fixture(scope="module")
+def fine_wear(test_run, tmp_path_factory):
+    """The fixture's run with the wear loops in six steps, uninterrupted: the reference of the interrupted
+    ones. The wear jobs enter the DAG behind the checkpoint `recommendations`, as in the default case."""
+    ref = _worn_copy(test_run, tmp_path_factory.mktemp("fine") / "ref")
+    cfg = write_config(ref.parent, **FINE_WEAR)
+    jobs = planned(ref, cfg, WEAR_TARGET)  # the threshold is the wear's only: no other job
+    assert set(jobs) == {"wear", "wear_comparison"} and jobs["wear"] >= 2
+    smk(ref, "--cores", "2", WEAR_TARGET, "--configfile", str(cfg))
+    return ref, cfg
+
+
+def test_a_run_killed_during_the_wear_resumes_every_killed_job_from_its_checkpoint(test_run, fine_wear, tmp_path):
+    """kill -9 of the whole run (Snakemake and its jobs) the moment a wear job has written a step's checkpoint
+    (between steps), `make resume` (python -m wpfts.resume), kill -9 again 0.2 s after a checkpoint of the
+    resumed run (inside the next state's run), resume again: every killed wear job is run again from its
+    checkpoint (its log says from which km), and the wear outputs and Fig. 14's table equal the uninterrupted
+    run's bit for bit. Before issue 48, the killed jobs' outputs were written after every step and Snakemake
+    9.27 did not re-run them behind the checkpoint: the comparison took loops stopped part-way as final."""
+    import os
+    import signal
+    import time
+
+    ref, cfg = fine_wear
+    run = _worn_copy(test_run, tmp_path / "run")
+    p = _start(run, "--cores", "2", WEAR_TARGET, "--configfile", str(cfg))
+    first = _first_checkpoint(run, p)
+    os.killpg(p.pid, signal.SIGKILL)
+    p.wait()
+    assert first is not None, "the run ended before a wear job wrote a checkpoint"
+    assert not (first / "summary.json").exists()  # nothing of a killed loop reads as its result
+    t = time.time()
+    p = _start(run, "--cores", "2", WEAR_TARGET, "--configfile", str(cfg), module="wpfts.resume")
+    second = _first_checkpoint(run, p, newer_than=t)
+    time.sleep(0.2)
+    os.killpg(p.pid, signal.SIGKILL)
+    p.wait()
+    assert second is not None, "the resumed run ended before a wear job wrote a checkpoint"
+    r = _resume(run, cfg)
+    assert r.returncode == 0, r.stdout + r.stderr
+    _same_wear(ref, run)
+    for d in {first, second}:
+        log = (run / "logs" / "test" / "wear" / f"{d.name}.log").read_text()
+        assert re.search(r"going on from .*checkpoint.npz at \d+ km \(step \d+\)", log), log
+
+
+def test_a_run_stopped_by_sigterm_ends_within_a_wear_step_and_resumes(test_run, fine_wear, tmp_path):
+    """SIGTERM to `make run`'s launcher (python -m wpfts.launch) while a wear job runs: the launcher passes it
+    on to Snakemake and its jobs, the wear loops stop at their next step boundary (their logs say so, their
+    checkpoints kept, no result written) and the run ends; `make resume` then ends as the uninterrupted run,
+    bit for bit."""
+    import signal
+
+    ref, cfg = fine_wear
+    run = _worn_copy(test_run, tmp_path / "run")
+    p = _start(run, "--cores", "2", WEAR_TARGET, "--configfile", str(cfg), module="wpfts.launch")
+    first = _first_checkpoint(run, p)
+    assert first is not None, "the run ended before a wear job wrote a checkpoint"
+    step = json.loads((first / "progress.json").read_text())["steps"]
+    p.send_signal(signal.SIGTERM)
+    assert p.wait(timeout=300) != 0
+    progress = json.loads((first / "progress.json").read_text())
+    assert progress["status"] == "stopped" and "on SIGTERM" in progress["reason"]
+    assert progress["steps"] <= step + 1  # it ended within one wear step of the request
+    assert not (first / "summary.json").exists()
+    log = (run / "logs" / "test" / "wear" / f"{first.name}.log").read_text()
+    assert "stopped on request" in log and "goes on from" in log, log
+    r = _resume(run, cfg)
+    assert r.returncode == 0, r.stdout + r.stderr
+    _same_wear(ref, run)
+    log = (run / "logs" / "test" / "wear" / f"{first.name}.log").read_text()
+    assert f"going on from {first / 'checkpoint.npz'}" in log or "going on from" in log, log
+
+
+def test_resume_reruns_a_killed_job_behind_a_checkpoint(tmp_path):
+    """The minimal workflow of issue 48: a rule behind a checkpoint writes its output, then works on, and the
+    run is killed meanwhile. Snakemake 9.27's --rerun-incomplete alone keeps the half-written output (its
+    incomplete check does not look at jobs that enter the DAG through a checkpoint); `make resume` removes the
+    outputs that Snakemake's incomplete markers name, so the job runs again."""
+    import os
+    import signal
+    import time
+
+    (tmp_path / "Snakefile").write_text(
+        "rule all:\n    input: 'all.txt'\n\n"
+        "checkpoint pick:\n    output: 'pick.txt'\n    shell: 'echo a > {output}'\n\n"
+        "rule slow:\n    output: 'slow_{x}.txt'\n"
+        "    shell: 'echo partial > {output}; sleep 3; echo done >> {output}'\n\n"
+        "def after_pick(wc):\n    names = open(checkpoints.pick.get().output[0]).read().split()\n"
+        "    return [f'slow_{n}.txt' for n in names]\n\n"
+        "rule gather:\n    input: after_pick\n    output: 'all.txt'\n    shell: 'cat {input} > {output}'\n"
+    )
+    where = ["--snakefile", str(tmp_path / "Snakefile"), "--directory", str(tmp_path), "--cores", "1"]
+    p = subprocess.Popen([str(BIN / "snakemake"), *where], cwd=tmp_path, start_new_session=True,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)  # fmt: skip
+    while not (tmp_path / "slow_a.txt").exists() and p.poll() is None:
+        time.sleep(0.05)
+    os.killpg(p.pid, signal.SIGKILL)
+    p.wait()
+    assert (tmp_path / "slow_a.txt").read_text() == "partial\n"
+    r = subprocess.run(
+        [sys.executable, "-m", "wpfts.resume", *where], cwd=tmp_path, capture_output=True, text=True, timeout=300
+    )
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "removed 1 output(s) of killed jobs, to be made again: slow_a.txt" in r.stderr
+    assert (tmp_path / "all.txt").read_text() == "partial\ndone\n"

@@ -457,7 +457,8 @@ def comparison_row(summary: dict, pid: str, total_km: float) -> dict:
 
 def wear_rows(summary_paths, total_km: float | None = None) -> pd.DataFrame:
     """The :func:`wear_row` of every ``<pid>/summary.json`` (the workflow's ``wear/<pid>/``), one per pid, at
-    the configured mileage ``total_km``."""
+    the configured mileage ``total_km`` (None: each summary's own, which in the workflow is the configured one:
+    a wear job runs again whenever a key of ``wear`` changes)."""
     rows = [wear_row(json.loads(Path(p).read_text()), Path(p).parent.name, total_km) for p in summary_paths]
     return pd.DataFrame(
         rows, columns=["pid", *EXTRA_OBJECTIVES, "reprofiling_beyond", "wear_km", "wear_status", "wear_reason"]
