@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 from _helpers import run
 
-from wpfts.assess.table import EXTRA_OBJECTIVES, OBJECTIVE_ORDER
+from wpfts.objectives import names as objective_names
 from wpfts.profiles import check_limits, flange_dimensions, read_profile
 from wpfts.tables import read_parquet, write_csv_table, write_parquet
 from wpfts.wear.evolution import wear_rows
@@ -47,7 +47,7 @@ def main(snakemake, log):
             "vcr_freq_Hz": s.get("vcr_freq_Hz", np.nan),
             "vcr_confirmed": s.get("vcr_confirmed", None),
         }
-        for c in (*OBJECTIVE_ORDER, *EXTRA_OBJECTIVES):
+        for c in objective_names():
             if c in s.index:
                 pred = r.get(f"pred_{c}", np.nan)
                 row[c] = s[c]

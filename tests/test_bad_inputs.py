@@ -159,7 +159,11 @@ CASES = {
         lambda wd: {"weights.cases": {"both": {"w": 50, "wt": 50}}},
         r"weights.cases.both: .*do not weigh both",
     ),
-    "weights_unknown": (lambda wd: {"weights.cases": {"typo": {"CC1": 50}}}, r"'CC1' is not one of"),
+    "weights_unknown": (
+        lambda wd: {"weights.cases": {"typo": {"CC1": 50}}},
+        r"weights.cases.typo: weight case: unknown objective\(s\) \['CC1'\]",
+    ),
+    "pareto_unknown": (lambda wd: {"weights.pareto": ["vcr", "speed"]}, r"weights.pareto: .*\('speed' unknown\)"),
     "run_name_parent": (lambda wd: {"run.name": ".."}, r"run.name '\.\.': must be a plain directory name"),
     "oor_metres": (
         lambda wd: {"rd.oor_file": _oor(wd, "oor_m.csv", 1e-3)},

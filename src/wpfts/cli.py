@@ -407,12 +407,13 @@ def _cmd_evaluate(args) -> int:
 
     from wpfts.assess.cci import cci_row
     from wpfts.assess.stability import CriticalSpeedSettings, stability_row
-    from wpfts.assess.table import OBJECTIVE_ORDER, UNITS
+    from wpfts.assess.table import UNITS
     from wpfts.assess.track_run import OBJECTIVES as TRACK_OBJECTIVES
     from wpfts.assess.track_run import displacement_distribution, track_row
     from wpfts.files import atomic_path
     from wpfts.geometry.contact import lateral_grid
     from wpfts.geometry.layout import track_geometry
+    from wpfts.objectives import names
     from wpfts.tables import as_in_csv
 
     out = Path(args.out)
@@ -426,7 +427,7 @@ def _cmd_evaluate(args) -> int:
     res = sim.run()
     progress(f"track run {res.status}: {res.t[-1]:.1f} s simulated; {_rtf(res)}")
     _warn_step(res)
-    obj = {c: None for c in OBJECTIVE_ORDER}
+    obj = {c: None for c in names(paper=True)}
     status = res.status
     extra = {}
     if res.status == "ok":

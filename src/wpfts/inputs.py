@@ -81,6 +81,7 @@ def check_track(config: dict) -> None:
 def check_weights(config: dict) -> None:
     """Every weight case is computable: known objectives, weights ≥ 0 and not all zero, not both w and wt/wf,
     the long-term wear objectives only when every sample is worn (``wear.profiles: all``)."""
+    from wpfts.objectives import names
     from wpfts.optimise.weights import EXTRA_OBJECTIVES, weight_vector
 
     cases = config["weights"]["cases"]
@@ -103,6 +104,12 @@ def check_weights(config: dict) -> None:
                 "ends a loop at its reprofiling: weigh reprofiling_km, or set wear.stop_at_reprofiling: false"
             )
     pair = config["weights"].get("pareto", ())
+    unknown = [c for c in pair if c not in names()]
+    if unknown or len(set(pair)) != len(pair):
+        raise InputError(
+            f"weights.pareto: {list(pair)}: two different objectives of {', '.join(names())}"
+            + (f" ({', '.join(map(repr, unknown))} unknown)" if unknown else "")
+        )
     worn = sorted(set(pair) & set(EXTRA_OBJECTIVES))
     if worn and not all_worn:
         raise InputError(f"weights.pareto: {', '.join(worn)} needs wear.profiles: all")

@@ -42,6 +42,7 @@ from scipy import fft as sp_fft
 
 from wpfts.dynamics import layout as K
 from wpfts.errors import InputError
+from wpfts.objectives import get as get_objective
 from wpfts.vehicle.simulate import RunSettings, Simulation, TrackInput
 
 KMH = 1 / 3.6
@@ -468,7 +469,7 @@ def confirm_critical_speed(
 
 #: units of the columns of :func:`stability_row`
 ROW_UNITS = {
-    "vcr": "km/h",
+    "vcr": get_objective("vcr").unit,
     "vcr_lin": "km/h",
     "f_lin": "Hz",
     "vcr_freq_Hz": "Hz",

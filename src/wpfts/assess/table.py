@@ -6,27 +6,20 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from wpfts import objectives as registry
 from wpfts.assess.track_run import UNITS as TRACK_UNITS
 from wpfts.errors import InputError
 
-#: the objective columns in the paper's order (Eq. 22); those not computed yet are left out of the table
 DIMENSIONS = ("Sh_mm", "Sd_mm", "qR_mm")
-OBJECTIVE_ORDER = ("wt", "wf", "fsu", "Q", "H", "fde", "eta", "vcr", "Nmv", "CCI", "RD")
-#: objectives beyond the paper's eleven, in the table when computed: the simulated long-term wear of every
-#: sample (``wear.profiles: all``; :func:`wpfts.wear.evolution.wear_row`)
-EXTRA_OBJECTIVES = ("wear_depth", "reprofiling_km")
+#: the paper's eleven in its order (Eq. 22) and the others (the simulated long-term wear of every sample,
+#: ``wear.profiles: all``), from the registry :mod:`wpfts.objectives`; those not computed are left out
+OBJECTIVE_ORDER = registry.names(paper=True)
+EXTRA_OBJECTIVES = registry.names(paper=False)
 #: wear-loop statuses of a completed loop: to the mileage, or to its reprofiling (``wear.stop_at_reprofiling``)
 WEAR_DONE = ("ok", "reprofiled")
 UNITS = {
     "alpha1": "1",
     "alpha2": "1",
-    **{k: TRACK_UNITS[k] for k in ("wt", "wf", "fsu", "Q", "H", "fde", "eta")},
-    "vcr": "km/h",
-    "Nmv": TRACK_UNITS["Nmv"],
-    "CCI": "1/mm",
-    "RD": "nm",
-    "wear_depth": "mm",
-    "reprofiling_km": "km",
     "wear_km": "km",
     "CCI_gauss": "1/mm",
     "vcr_lin": "km/h",
@@ -76,7 +69,7 @@ def objective_table(profiles: pd.DataFrame, parts: dict[str, pd.DataFrame]) -> p
     t.insert(3, "status", status)
     safety = t["safety_ok"].fillna(False).astype(bool) if "safety_ok" in t.columns else True
     t.insert(4, "feasible", t["en15313_ok"].astype(bool) & safety)
-    objs = [c for c in (*OBJECTIVE_ORDER, *EXTRA_OBJECTIVES) if c in t.columns]
+    objs = [c for c in registry.names() if c in t.columns]
     # a profile whose run ended early has no objectives: its status says why, never beside a number
     t.loc[t["status"] != "ok", objs] = np.nan
     rest = [c for c in t.columns if c not in objs and c not in ("sid", "alpha1", "alpha2", "status", "feasible")]
@@ -86,11 +79,11 @@ def objective_table(profiles: pd.DataFrame, parts: dict[str, pd.DataFrame]) -> p
 
 def missing_objectives(table: pd.DataFrame) -> list[str]:
     """The objectives of the paper not (yet) in the table."""
-    return [c for c in OBJECTIVE_ORDER if c not in table.columns]
+    return [c for c in registry.names(paper=True) if c not in table.columns]
 
 
 def table_units(table: pd.DataFrame, extra: dict[str, str] | None = None) -> dict[str, str]:
-    u = {**UNITS, **(extra or {})}
+    u = {**UNITS, **(extra or {}), **registry.units()}
     return {c: u[c] for c in table.columns if c in u}
 
 

@@ -26,22 +26,17 @@ from wpfts.assess.safety import (
 )
 from wpfts.assess.wear import FLANGE_BOUNDARY, surface_fatigue, wear_indices
 from wpfts.errors import InputError
+from wpfts.objectives import objectives
 from wpfts.vehicle.simulate import StoredRun
 
 CONTACT = ("N", "Fx", "Fy", "Mz", "xi", "eta", "spin", "s_wheel", "a", "b", "Q", "Y")
 REQUIRED = ("time/t", "time/s", "wheelsets/y_rel", "floor/ax", "floor/ay", "floor/az") + tuple(
     f"contact/{c}" for c in CONTACT
 )
-OBJECTIVES = ("wt", "wf", "fsu", "Q", "H", "fde", "eta", "Nmv")
+#: the objectives :func:`track_row` computes (the registry's, :mod:`wpfts.objectives`), and the row's units
+OBJECTIVES = tuple(o.name for o in objectives() if o.source == f"{__name__}:track_row")
 UNITS = {
-    "wt": "J",
-    "wf": "J",
-    "fsu": "m",
-    "Q": "N",
-    "H": "N",
-    "fde": "1",
-    "eta": "1",
-    "Nmv": "1",
+    **{o.name: o.unit for o in objectives() if o.name in OBJECTIVES},
     "wt_spin": "J",
     "wf_spin": "J",
     "Nmv_bogie1": "1",

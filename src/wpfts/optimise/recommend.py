@@ -6,10 +6,11 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from wpfts import objectives as registry
 from wpfts.errors import InputError
 from wpfts.optimise.pso import recommend
 from wpfts.optimise.rbf import MIN_SAMPLES, RBFNetwork, fit_rbf
-from wpfts.optimise.weights import EXTRA_OBJECTIVES, MAXIMISED, OBJECTIVES, weighted_objective
+from wpfts.optimise.weights import weighted_objective
 from wpfts.profiles import Profile, flange_dimensions, rsft
 
 
@@ -36,10 +37,10 @@ def fit_surrogates(table: pd.DataFrame, bounds: dict) -> dict[str, RBFNetwork]:
     they do not depend on the weights, so every weight case and the Pareto front share them."""
     t = usable_samples(table)
     A = t[["alpha1", "alpha2"]].to_numpy(float)
-    cols = [c for c in (*OBJECTIVES, *EN15313) if c in t.columns]
+    cols = [c for c in (*registry.names(paper=True), *EN15313) if c in t.columns]
     # the long-term wear objectives where every sample has them (wear_depth is NaN for a loop that ended at its
     # reprofiling, wear.stop_at_reprofiling: no weight case may name it then, inputs.check_weights)
-    cols += [c for c in EXTRA_OBJECTIVES if c in t.columns and np.isfinite(t[c].to_numpy(float)).all()]
+    cols += [c for c in registry.names(paper=False) if c in t.columns and np.isfinite(t[c].to_numpy(float)).all()]
     return {c: fit_rbf(A, t[c].to_numpy(float), bounds) for c in cols}
 
 
@@ -198,7 +199,7 @@ def recommend_profiles(
         )
     else:
         recs, exact, ok, constraints = recommend(net, *_box(bounds), seed), None, None, []
-    present = [c for c in (*OBJECTIVES, *EXTRA_OBJECTIVES) if c in t.columns]
+    present = [c for c in registry.names() if c in t.columns]
     per_obj = {c: _surrogate(t, c, bounds, surrogates) for c in present}
     out = []
     for k, r in enumerate(recs):
@@ -255,7 +256,7 @@ def pareto_front(
     ok, _ = feasibility(t, bounds, en15313_limits, surrogates)
     P = P[ok(P)]
     V = np.column_stack([n(P) for n in nets]) if P.shape[0] else np.zeros((0, 2))
-    S = V * np.array([-1.0 if c in MAXIMISED else 1.0 for c in pair])  # both to be minimised
+    S = V * np.array([-1.0 if c in registry.maximised() else 1.0 for c in pair])  # both to be minimised
     limits = {c: v for c, v in (en15313_limits or {}).items() if c in EN15313 and c in t.columns}
     keep = np.ones(P.shape[0], bool)
     while True:

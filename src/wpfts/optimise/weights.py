@@ -20,29 +20,31 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from wpfts.assess.table import EXTRA_OBJECTIVES
+from wpfts import objectives as registry
 from wpfts.errors import InputError
 
-#: the eleven objectives in the paper's order (Eq. 22)
-OBJECTIVES = ("wt", "wf", "fsu", "Q", "H", "fde", "eta", "vcr", "Nmv", "CCI", "RD")
-#: objectives where larger is better (entered negated)
-MAXIMISED = ("vcr", "reprofiling_km")
+#: the eleven objectives in the paper's order (Eq. 22), the others a case can name, and those where larger is
+#: better (entered negated): all from the registry :mod:`wpfts.objectives`
+OBJECTIVES = registry.names(paper=True)
+EXTRA_OBJECTIVES = registry.names(paper=False)
+MAXIMISED = registry.maximised()
 
 
 def objective_columns(case: dict) -> tuple[str, ...]:
     """The objective set of a weight case: the eleven, or with ``w`` (total wear) in place of wt and wf,
-    followed by the long-term wear objectives the case names."""
+    followed by the long-term wear objectives the case names (all as the registry has them now)."""
+    paper, extra, total = registry.names(paper=True), registry.names(paper=False), registry.TOTAL_WEAR
     names = set(case)
-    unknown = names - set(OBJECTIVES) - set(EXTRA_OBJECTIVES) - {"w"}
+    unknown = names - set(paper) - set(extra) - {total}
     if unknown:
-        known = ", ".join((*OBJECTIVES, "w", *EXTRA_OBJECTIVES))
+        known = ", ".join((*paper, total, *extra))
         raise InputError(f"weight case: unknown objective(s) {sorted(unknown)} (known: {known})")
-    extra = tuple(c for c in EXTRA_OBJECTIVES if c in names)
-    if "w" in names:
+    named = tuple(c for c in extra if c in names)
+    if total in names:
         if names & {"wt", "wf"}:
             raise InputError("weight case: 'w' (total wear) replaces wt and wf; do not weigh both")
-        return ("w",) + OBJECTIVES[2:] + extra
-    return OBJECTIVES + extra
+        return (total,) + tuple(c for c in paper if c not in ("wt", "wf")) + named
+    return paper + named
 
 
 def weight_vector(case: dict) -> np.ndarray:
@@ -76,9 +78,10 @@ def parse_weight_list(text: str) -> dict:
         vals = [float(v) for v in text.split(",")]
     except ValueError as e:
         raise InputError(f"weights '{text}': not a comma-separated list of numbers (or name=number pairs)") from e
-    if len(vals) != len(OBJECTIVES):
-        raise InputError(f"weights '{text}': {len(vals)} values, expected {len(OBJECTIVES)} ({', '.join(OBJECTIVES)})")
-    case = dict(zip(OBJECTIVES, vals))
+    paper = registry.names(paper=True)
+    if len(vals) != len(paper):
+        raise InputError(f"weights '{text}': {len(vals)} values, expected {len(paper)} ({', '.join(paper)})")
+    case = dict(zip(paper, vals))
     weight_vector(case)
     return case
 
@@ -117,7 +120,7 @@ def normalised(M: np.ndarray, cols) -> np.ndarray:
     with np.errstate(divide="ignore", invalid="ignore"):
         N = np.where(span > 0, (M - lo) / np.where(span > 0, span, 1.0), 0.0)
     for j, c in enumerate(cols):
-        if c in MAXIMISED and span[j] > 0:
+        if c in registry.maximised() and span[j] > 0:
             N[:, j] = 1.0 - N[:, j]
     return N
 

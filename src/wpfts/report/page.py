@@ -17,29 +17,13 @@ import numpy as np
 import pandas as pd
 
 from wpfts import __version__
-from wpfts.assess.table import EXTRA_OBJECTIVES, OBJECTIVE_ORDER
+from wpfts import objectives as registry
 from wpfts.files import atomic_path
 from wpfts.geometry.conicity import CURVE_AMPLITUDES, annex_b
 from wpfts.geometry.contact import read_table_h5
 from wpfts.profiles import read_profile
 from wpfts.report.optimise import plot_recommended
 from wpfts.tables import read_parquet
-
-UNIT_SCALE = {
-    "wt": (1e-3, "kJ"),
-    "wf": (1e-3, "kJ"),
-    "fsu": (1, "m"),
-    "Q": (1e-3, "kN"),
-    "H": (1e-3, "kN"),
-    "fde": (1, "–"),
-    "eta": (1, "–"),
-    "vcr": (1, "km/h"),
-    "Nmv": (1, "–"),
-    "CCI": (1, "1/mm"),
-    "RD": (1, "nm"),
-    "wear_depth": (1, "mm"),
-    "reprofiling_km": (1, "km"),
-}
 
 
 def _img(path, width=760):
@@ -50,7 +34,7 @@ def _img(path, width=760):
 def _fmt(v, c):
     if v is None or (isinstance(v, float) and not np.isfinite(v)):
         return "–"
-    k, _ = UNIT_SCALE.get(c, (1, ""))
+    k, _ = registry.report_scale().get(c, (1, ""))
     return f"{v * k:.4g}"
 
 
@@ -76,8 +60,8 @@ def _in_units(df: pd.DataFrame) -> pd.DataFrame:
     out = df.copy()
     for col in df.columns:
         base = col[5:] if col.startswith("pred_") else col
-        if base in UNIT_SCALE:
-            k, unit = UNIT_SCALE[base]
+        if base in registry.report_scale():
+            k, unit = registry.report_scale()[base]
             out[col] = pd.to_numeric(df[col], errors="coerce") * k
             out = out.rename(columns={col: f"{'predicted ' if col != base else ''}{base} [{unit}]"})
     return out
@@ -155,7 +139,7 @@ HEAD = (
 
 
 def _introduction(table, objs, cfg_hash, s: ReportSettings) -> list[str]:
-    missing = [c for c in OBJECTIVE_ORDER if c not in table.columns]
+    missing = [c for c in registry.names(paper=True) if c not in table.columns]
     parts = [
         HEAD,
         f"<h1>WPFTS-open: {html.escape(s.run)}</h1>",
@@ -183,7 +167,7 @@ def _recommendations(base, ver, objs, bounds) -> list[str]:
             "profile": "baseline",
             "α1": "",
             "α2": "",
-            **{f"{c} [{UNIT_SCALE[c][1]}]": _fmt(base[c], c) for c in objs},
+            **{f"{c} [{registry.get(c).report_unit}]": _fmt(base[c], c) for c in objs},
             **_vcr_note(base),
             "feasible": bool(base.feasible),
         }
@@ -196,7 +180,10 @@ def _recommendations(base, ver, objs, bounds) -> list[str]:
                 "profile": r.rid,
                 "α1": f"{r.alpha1:.4f}",
                 "α2": f"{r.alpha2:.4f}",
-                **{f"{c} [{UNIT_SCALE[c][1]}]": f"{_fmt(r[c], c)} ({_fmt(r.get('pred_' + c), c)})" for c in objs},
+                **{
+                    f"{c} [{registry.get(c).report_unit}]": f"{_fmt(r[c], c)} ({_fmt(r.get('pred_' + c), c)})"
+                    for c in objs
+                },
                 **_vcr_note(r),
                 "feasible": bool(r.feasible),
                 "on a design bound": ", ".join(edge) or "–",
@@ -306,7 +293,7 @@ def write_report(inp: ReportInputs, settings: ReportSettings, *, html_out, profi
     """Write the page to ``html_out`` (and the recommended-profiles figure to ``profiles_figure``); returns the
     number of recommendations on it."""
     table, units = read_parquet(inp.table)
-    objs = [c for c in (*OBJECTIVE_ORDER, *EXTRA_OBJECTIVES) if c in table.columns]
+    objs = [c for c in registry.names() if c in table.columns]
     ver = read_parquet(inp.verification)[0]
     cfg_text = Path(inp.config_copy).read_text()
     cfg_hash = hashlib.sha256(cfg_text.encode()).hexdigest()

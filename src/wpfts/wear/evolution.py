@@ -27,8 +27,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from wpfts.assess.table import EXTRA_OBJECTIVES
 from wpfts.errors import InputError
+from wpfts.objectives import names as objective_names
 from wpfts.profiles.profile import Profile
 from wpfts.stopping import signal_name
 from wpfts.wear.archard import RunWear, WearLaw, run_wear
@@ -397,15 +397,15 @@ def unfinished(summary: dict, total_km: float | None = None) -> str | None:
 
 
 def wear_row(summary: dict, pid: str, total_km: float | None = None) -> dict:
-    """The objective-table row of one profile's wear summary, with the :data:`EXTRA_OBJECTIVES` a weight case
-    can name when every sample is worn (``wear.profiles: all``): ``wear_depth``, the largest wear depth at the
-    end of the mileage (minimised), and ``reprofiling_km``, the mileage at which the first limit is crossed
-    (maximised). A profile that crosses no limit within the mileage gets the mileage reached, with
-    ``reprofiling_beyond`` true: a lower bound, so such profiles tie at the top. A loop that did not reach
-    the mileage (:func:`unfinished`) gives NaN objectives with its status and reason; one that ended at its
-    reprofiling (status ``reprofiled``, ``wear.stop_at_reprofiling``) keeps its ``reprofiling_km``, and its
-    ``wear_depth`` is NaN (the mileage was not run). ``total_km``: the configured mileage (None: the
-    summary's own)."""
+    """The objective-table row of one profile's wear summary, with the objectives beyond the paper's
+    (:mod:`wpfts.objectives`) a weight case can name when every sample is worn (``wear.profiles: all``):
+    ``wear_depth``, the largest wear depth at the end of the mileage (minimised), and ``reprofiling_km``,
+    the mileage at which the first limit is crossed (maximised). A profile that crosses no limit within the
+    mileage gets the mileage reached, with ``reprofiling_beyond`` true: a lower bound, so such profiles tie at
+    the top. A loop that did not reach the mileage (:func:`unfinished`) gives NaN objectives with its status
+    and reason; one that ended at its reprofiling (status ``reprofiled``, ``wear.stop_at_reprofiling``) keeps
+    its ``reprofiling_km``, and its ``wear_depth`` is NaN (the mileage was not run). ``total_km``: the
+    configured mileage (None: the summary's own)."""
     status = summary.get("status")
     done = unfinished(summary, total_km) is None
     beyond = summary.get("reprofiling_km") is None
@@ -461,5 +461,6 @@ def wear_rows(summary_paths, total_km: float | None = None) -> pd.DataFrame:
     a wear job runs again whenever a key of ``wear`` changes)."""
     rows = [wear_row(json.loads(Path(p).read_text()), Path(p).parent.name, total_km) for p in summary_paths]
     return pd.DataFrame(
-        rows, columns=["pid", *EXTRA_OBJECTIVES, "reprofiling_beyond", "wear_km", "wear_status", "wear_reason"]
+        rows,
+        columns=["pid", *objective_names(paper=False), "reprofiling_beyond", "wear_km", "wear_status", "wear_reason"],
     )

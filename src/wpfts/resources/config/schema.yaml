@@ -18,8 +18,8 @@ definitions:
   weight_case:
     type: object
     minProperties: 1
-    propertyNames:
-      enum: [wt, wf, w, fsu, Q, H, fde, eta, vcr, Nmv, CCI, RD, wear_depth, reprofiling_km]
+    description: objective -> weight; the objectives' names are those of src/wpfts/objectives.py (checked at start)
+    propertyNames: {type: string}
     additionalProperties: {type: number, minimum: 0}
 properties:
   run:
@@ -268,7 +268,8 @@ properties:
         additionalProperties: {$ref: "#/definitions/weight_case"}
       pareto:
         type: array
-        items: {enum: [wt, wf, fsu, Q, H, fde, eta, vcr, Nmv, CCI, RD, wear_depth, reprofiling_km]}
+        items: {type: string}
+        description: two objectives of src/wpfts/objectives.py (checked at start)
         minItems: 2
         maxItems: 2
         default: [vcr, fde]
