@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from wpfts import objectives as registry
+import wpfts.objectives as registry
 from wpfts.assess.table import objective_table, table_units
 from wpfts.errors import InputError
 from wpfts.optimise.weights import objective_columns, weighted_objective

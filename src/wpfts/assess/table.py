@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from wpfts import objectives as registry
+import wpfts.objectives as registry
 from wpfts.assess.track_run import UNITS as TRACK_UNITS
 from wpfts.errors import InputError
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from wpfts import objectives as registry
+import wpfts.objectives as registry
 from wpfts.errors import InputError
 from wpfts.optimise.pso import recommend
 from wpfts.optimise.rbf import MIN_SAMPLES, RBFNetwork, fit_rbf

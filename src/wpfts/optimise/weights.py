@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from wpfts import objectives as registry
+import wpfts.objectives as registry
 from wpfts.errors import InputError
 
 #: the eleven objectives in the paper's order (Eq. 22), the others a case can name, and those where larger is

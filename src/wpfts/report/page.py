@@ -16,8 +16,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+import wpfts.objectives as registry
 from wpfts import __version__
-from wpfts import objectives as registry
 from wpfts.files import atomic_path
 from wpfts.geometry.conicity import CURVE_AMPLITUDES, annex_b
 from wpfts.geometry.contact import read_table_h5
