@@ -121,3 +121,32 @@ def test_dimensions_of_a_measured_wheel(data_dir, capsys):
     assert d["Sd_mm"] == pytest.approx(36.4023, abs=0.3) and d["Sh_mm"] == pytest.approx(28.3512, abs=0.3)
     assert d["qR_mm"] == pytest.approx(5.4454, abs=0.3)
     assert "wpfts dimensions: warning: wheel file" in cap.err and "back face cut" in cap.err
+
+
+@pytest.mark.parametrize(
+    "command,option",  # evaluate names its wheel (--wheel is required)
+    [("simulate", "wheel"), ("simulate", "rail"), ("wear", "wheel"), ("wear", "rail"), ("evaluate", "rail")],
+)
+def test_an_option_not_given_takes_the_configs_value(tmp_path, command, option):
+    """Each option that shadows a config key (--wheel: baseline.profile, --rail: rail.profile) takes the
+    config's value unless it is given: `wpfts evaluate --config x.yaml` used to run on 60E2 whatever
+    x.yaml's rail.profile said. Given, the option wins."""
+    import yaml
+
+    from wpfts.cli import SHADOWED, _configured_inputs, build_parser
+
+    section, key = SHADOWED[option]
+    config_value, given = {"wheel": ("S1002-h30-e30.5-6.7", "S1002"), "rail": ("60E1", "60E2")}[option]
+    cfg = tmp_path / "x.yaml"
+    cfg.write_text(yaml.safe_dump({section: {key: config_value}}))
+    base = [command, "--config", str(cfg), "--out", str(tmp_path / "o")]
+    if command == "evaluate":
+        base = [*base[:-1], str(tmp_path / "o.json"), "--wheel", "S1002"]
+
+    def resolved(argv):
+        args = build_parser().parse_args(argv)
+        conf, wheel, _, _ = _configured_inputs(args)
+        return {"wheel": wheel.name, "rail": conf["track_params"]["rail"]}[option], getattr(args, option)
+
+    assert resolved(base) == (config_value, config_value)
+    assert resolved([*base, f"--{option}", given]) == (given, given)

@@ -326,15 +326,30 @@ def _cmd_recommend(args) -> int:
     return 0
 
 
-def _configured_inputs(args):
+#: the options of the run commands that shadow a config key: option -> (section, key); an option not given
+#: takes the config's value (so ``--config`` alone evaluates what the workflow would)
+SHADOWED = {"wheel": ("baseline", "profile"), "rail": ("rail", "profile")}
+
+
+def _resolve_shadowed(args, cfg: dict) -> None:
+    """Set every :data:`SHADOWED` option not given on the command line to its config value."""
+    for opt, (section, key) in SHADOWED.items():
+        if hasattr(args, opt) and getattr(args, opt) is None:
+            setattr(args, opt, cfg[section][key])
+
+
+def _configured_inputs(args, progress=None):
     """(config with ``track_params``, wheel, irregularities, vehicle section) of ``--wheel`` on ``--rail`` over
-    the track of ``--config`` (``--length-km`` applied)."""
+    the track of ``--config`` (``--length-km`` applied; an option not given takes the config's value)."""
     from wpfts.geometry.layout import track_params
     from wpfts.profiles import wheel_profile
     from wpfts.track.irregularities import configured_irregularities
     from wpfts.track.layout import design_layout
 
     cfg = load_config(args.config)
+    _resolve_shadowed(args, cfg)
+    if progress is not None:
+        progress(f"preparing {args.wheel} on {args.rail}: contact tables and the vehicle model")
     if getattr(args, "length_km", None) is not None and not args.length_km > 0:
         raise InputError(f"--length-km {args.length_km}: must be > 0")
     wheel = wheel_profile(args.wheel, cfg["baseline"]["step_mm"] * 1e-3)
@@ -348,11 +363,11 @@ def _configured_inputs(args):
     return cfg, wheel, irr, vehicle
 
 
-def _configured_run(args):
+def _configured_run(args, progress=None):
     """(config, wheel, simulation) of ``--wheel`` on ``--rail`` over the track of ``--config``."""
     from wpfts.vehicle.run import prepare_track_run
 
-    cfg, wheel, irr, vehicle = _configured_inputs(args)
+    cfg, wheel, irr, vehicle = _configured_inputs(args, progress)
     sim = prepare_track_run(wheel, cfg["track_params"], cfg["track"], irr, cfg["contact"], vehicle, cfg["geometry"])
     return cfg, wheel, sim
 
@@ -374,8 +389,7 @@ def _cmd_simulate(args) -> int:
     if out.suffix.lower() not in (".h5", ".hdf5"):
         raise InputError(f"--out '{out}': the run is written as HDF5 (.h5)")
     progress = Progress()
-    progress(f"preparing {args.wheel} on {args.rail}: contact tables and the vehicle model")
-    cfg, wheel, sim = _configured_run(args)
+    cfg, wheel, sim = _configured_run(args, progress)
     progress(f"track run over {sim.available:.0f} m")
     res = sim.run()
     progress(f"track run {res.status}: {res.t[-1]:.1f} s simulated; {_rtf(res)}; writing {out}")
@@ -407,13 +421,13 @@ def _cmd_evaluate(args) -> int:
 
     from wpfts.assess.cci import cci_row
     from wpfts.assess.stability import CriticalSpeedSettings, stability_row
-    from wpfts.assess.table import UNITS
     from wpfts.assess.track_run import OBJECTIVES as TRACK_OBJECTIVES
     from wpfts.assess.track_run import displacement_distribution, track_row
     from wpfts.files import atomic_path
     from wpfts.geometry.contact import lateral_grid
     from wpfts.geometry.layout import track_geometry
     from wpfts.objectives import names
+    from wpfts.objectives import units as objective_units
     from wpfts.tables import as_in_csv
 
     out = Path(args.out)
@@ -421,8 +435,7 @@ def _cmd_evaluate(args) -> int:
         raise InputError(f"--out '{out}': the objectives are written as JSON (.json)")
     t0 = time.perf_counter()
     progress = Progress()
-    progress(f"preparing {args.wheel} on {args.rail}: contact tables and the vehicle model")
-    cfg, wheel, sim = _configured_run(args)
+    cfg, wheel, sim = _configured_run(args, progress)
     progress(f"track run over {sim.available:.0f} m")
     res = sim.run()
     progress(f"track run {res.status}: {res.t[-1]:.1f} s simulated; {_rtf(res)}")
@@ -476,7 +489,7 @@ def _cmd_evaluate(args) -> int:
         "profile": wheel.name,
         "rail": args.rail,
         "objectives": obj,
-        "units": {k: UNITS[k] for k in obj},
+        "units": {k: objective_units()[k] for k in obj},
         "status": status,
         "reason": res.reason,
         "details": extra,
@@ -547,8 +560,18 @@ def _wear_loop(args, out, cfg, wheel, irr, vehicle, wear) -> dict:
 
 def _run_args(p):
     """--wheel, --rail, --config of the commands that run the vehicle over the configured track."""
-    p.add_argument("--wheel", default="S1002", help="wheel profile: name (S1002) or file (.csv, .prw) [S1002]")
-    p.add_argument("--rail", default="60E2", help="rail: 60E1, 60E1_railA, 60E2, EN15302_railA or a file [60E2]")
+    p.add_argument("--wheel", default=None, help="wheel profile: name (S1002) or file [baseline.profile of --config]")
+    _rail_arg(p)
+    _config_arg(p)
+
+
+def _rail_arg(p):
+    p.add_argument(
+        "--rail", default=None, help="rail: 60E1, 60E1_railA, 60E2, EN15302_railA or a file [rail.profile of --config]"
+    )
+
+
+def _config_arg(p):
     p.add_argument("--config", default=None, help="a workflow config, merged over the paper's case [the paper's case]")
 
 
@@ -709,8 +732,8 @@ def build_parser() -> argparse.ArgumentParser:
         "workflow does for every sample, and write the objectives as JSON.",
     )
     e.add_argument("--wheel", required=True, help="wheel profile: name (S1002) or file (.csv, .prw)")
-    e.add_argument("--rail", default="60E2", help="rail: 60E1, 60E1_railA, 60E2, EN15302_railA or a file [60E2]")
-    e.add_argument("--config", default=None, help="a workflow config, merged over the paper's case [the paper's case]")
+    _rail_arg(e)
+    _config_arg(e)
     e.add_argument("--out", required=True, help="output JSON")
     e.add_argument(
         "--check-vcr",
