@@ -47,6 +47,7 @@ from wpfts.contact.fastsim import PARABOLIC, Creepage, FastsimCells, FastsimGrid
 from wpfts.contact.kalker import TABLE, kalker_kernel
 from wpfts.contact.table import table_kernel
 from wpfts.errors import InputError
+from wpfts.wear.jendel import jendel_k, jendel_k_sliding, jendel_seized
 from wpfts.wear.slip_table import SP_DLEV, SP_LEV0, SP_NP, slip_strips
 
 #: Jendel's dry wear map (Jendel 2002, as quoted in ``shared/reference/vehicle_contact.md`` §3.3: ranges
@@ -130,28 +131,6 @@ class WearLaw:
                     f"nu = {spec['nu']} (set wear.slip: fastsim, or rebuild the table)"
                 )
         return (*load_slip(), *load_creep())
-
-
-@njit(cache=True)
-def jendel_seized(p, wmap):
-    """Whether pressure p (Pa) lies in the seizure region of Jendel's map (coefficient k1 at any velocity)."""
-    return p > wmap[4]
-
-
-@njit(cache=True)
-def jendel_k_sliding(v, wmap):
-    """Wear coefficient of Jendel's map below the seizure pressure at sliding velocity v (m/s)."""
-    if v < wmap[5]:
-        return wmap[1]
-    if v < wmap[6]:
-        return wmap[2]
-    return wmap[3]
-
-
-@njit(cache=True)
-def jendel_k(p, v, wmap):
-    """Wear coefficient of Jendel's map at pressure p (Pa) and sliding velocity v (m/s)."""
-    return wmap[0] if jendel_seized(p, wmap) else jendel_k_sliding(v, wmap)
 
 
 @njit(cache=True)

@@ -245,7 +245,7 @@ def direct_wear(a, b, N, xi, eta, phi, V, mu, G, wmap, hardness, grid=80):
     elements m, their y m, the frictional work J/m, its share sliding faster than the map's first velocity
     bound). The slips are scaled to the work of the solution's own forces, as the table's."""
     from wpfts.contact.exact import exact_rolling
-    from wpfts.wear.archard import jendel_k
+    from wpfts.wear.jendel import jendel_k
 
     ex = exact_rolling(a, b, N, xi, eta, phi, mu=mu, G=G, nu=SPEC["nu"], grid=(grid, grid))
     dx, dy = ex.x[1] - ex.x[0], ex.y[1] - ex.y[0]
