@@ -273,3 +273,26 @@ def test_cli_creep_json(capsys):
         == 2
     )
     assert "a must be positive" in capsys.readouterr().err
+
+
+def test_a_user_polach_set_is_taken_wherever_a_named_one_is(capsys):
+    """contact.polach_extension as a user set {kA, kS, mu0, A, B}: the same forces as the named set with the
+    same numbers, from the library and from `wpfts creep` (which took only the names), and the runs' friction
+    is its μ0 (the wear loop's too: wpfts.contact.creep.friction)."""
+    import json
+
+    from wpfts.cli import main
+    from wpfts.contact.creep import POLACH_2005, friction
+
+    user = dict(zip(("kA", "kS", "mu0", "A", "B"), POLACH_2005["dry"]))
+    args = ("polach", 5e-3, 4e-3, 5e4, 0.2, 0, 0)
+    named = creep_forces(*args, mu=0.55, V=50.0, polach_extension="dry")
+    mine = creep_forces(*args, mu=0.55, V=50.0, polach_extension=user)
+    assert (mine.Fx, mine.Fy, mine.Mz) == (named.Fx, named.Fy, named.Mz)
+    cli = ["creep", "--model", "polach", "--a", "5e-3", "--b", "4e-3", "--normal", "5e4", "--xi", "0.2"]
+    cli += ["--eta", "0", "--phi", "0", "--mu", "0.55", "--speed", "50", "--json", "--polach-2005"]
+    assert main([*cli, "dry"]) == 0
+    by_name = json.loads(capsys.readouterr().out)
+    assert main([*cli, ",".join(str(v) for v in POLACH_2005["dry"])]) == 0
+    assert json.loads(capsys.readouterr().out) == by_name
+    assert friction({"mu": 0.3, "polach_extension": user}) == 0.55 and friction({"mu": 0.3}) == 0.3

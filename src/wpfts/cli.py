@@ -210,9 +210,23 @@ def _creep_one(model, args, a, b, N, xi, eta, phi, mu, G, nu):
         nx=args.nx or 20,
         ny=args.ny or 20,
         bound=args.bound,
-        polach_extension=args.polach_2005,
+        polach_extension=_polach_option(args.polach_2005),
     )
     return float(r.Fx[0]), float(r.Fy[0]), float(r.Mz[0])
+
+
+def _polach_option(text):
+    """--polach-2005: a published set by name (dry, wet) or a user set kA,kS,mu0,A,B (B in s/m), as
+    ``contact.polach_extension`` takes them."""
+    if text is None or text in ("dry", "wet"):
+        return text
+    try:
+        vals = [float(v) for v in text.split(",")]
+    except ValueError:
+        vals = []
+    if len(vals) != 5:
+        raise InputError(f"--polach-2005 {text!r}: dry, wet, or five numbers kA,kS,mu0,A,B")
+    return dict(zip(("kA", "kS", "mu0", "A", "B"), vals))
 
 
 def _creep_cases(args) -> int:
@@ -662,7 +676,9 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--nx", type=int, default=None, help="elements along x [FASTSIM 20, exact 50]")
     k.add_argument("--ny", type=int, default=None, help="strips/elements across y [FASTSIM 20, exact 50]")
     k.add_argument("--speed", type=float, default=None, help="rolling speed, m/s (Polach 2005 extension)")
-    k.add_argument("--polach-2005", default=None, choices=["dry", "wet"], help="Polach 2005 parameter set")
+    k.add_argument(
+        "--polach-2005", default=None, help="Polach 2005 parameter set: dry, wet, or a user set kA,kS,mu0,A,B"
+    )
     k.add_argument("--cases", default=None, help="batch input CSV (one contact per row)")
     k.add_argument("--out", default=None, help="batch output CSV: the input columns and Fx_N, Fy_N, Mz_Nm")
     k.add_argument("--json", action="store_true", help='print {"Fx": ..., "Fy": ..., "Mz": ...}')

@@ -40,6 +40,8 @@ from wpfts.errors import InputError
 
 CREEP_MODELS = ("kalker", "fastsim", "fastsim_modified", "polach", "table")
 MODEL_ID = {name: k for k, name in enumerate(CREEP_MODELS)}
+#: the compiled kernel's ids of the laws, by name (numba takes them as constants)
+KALKER, FASTSIM, FASTSIM_MODIFIED, POLACH, TABLE_LAW = (MODEL_ID[name] for name in CREEP_MODELS)
 _NO_TABLE = (np.zeros((2, 2, 2, 2, 3)), np.ones(8))
 _TABLE_DATA: list = []
 
@@ -74,6 +76,39 @@ BOUNDS = {"parabolic": PARABOLIC, "elliptic": ELLIPTIC}
 SPIRYAGIN = (0.54, 0.02, 0.64)
 #: Polach 2005 parameter sets k_A, k_S, μ0, A, B (as quoted; not verified against the paper)
 POLACH_2005 = {"dry": (1.00, 0.40, 0.55, 0.40, 0.60), "wet": (0.30, 0.10, 0.30, 0.40, 0.20)}
+
+
+def polach_set(ext) -> tuple:
+    """(k_A, k_S, μ0, A, B) of Polach's 2005 extension: a published set by name ('dry', 'wet') or a user set
+    {kA, kS, mu0, A, B} (B in s/m)."""
+    if isinstance(ext, str):
+        if ext not in POLACH_2005:
+            raise InputError(
+                f"contact.polach_extension '{ext}': one of {', '.join(POLACH_2005)}, a mapping "
+                "{kA, kS, mu0, A, B}, or null"
+            )
+        return tuple(POLACH_2005[ext])
+    keys = ("kA", "kS", "mu0", "A", "B")
+    if not isinstance(ext, dict) or set(ext) != set(keys):
+        raise InputError(f"contact.polach_extension {ext!r}: a user set needs exactly the keys {', '.join(keys)}")
+    vals = tuple(float(ext[k]) for k in keys)
+    if not (
+        all(np.isfinite(vals))
+        and vals[0] > 0
+        and vals[1] > 0
+        and 0 < vals[2] < 1.5
+        and 0 < vals[3] <= 1
+        and vals[4] >= 0
+    ):
+        raise InputError(f"contact.polach_extension {ext!r}: needs kA, kS > 0, 0 < mu0 < 1.5, 0 < A <= 1, B >= 0")
+    return vals
+
+
+def friction(contact: dict) -> float:
+    """The friction coefficient the runs of the config's ``contact`` section use: ``mu``, or μ0 of the Polach
+    2005 set when ``polach_extension`` is set (the law's own friction at zero slip velocity)."""
+    ext = contact.get("polach_extension")
+    return float(polach_set(ext)[2] if ext else contact["mu"])
 
 
 #: a creep law as the compiled loops take it (:func:`contact_law` builds it): model id (MODEL_ID), friction
@@ -113,10 +148,10 @@ def creep_kernel(law, a, b, N, mu, xi, eta, phi, V):
     the compiled loops, inlined into them (a call here, with the reference counts of the law's arrays it
     brought, cost about a sixth of the rigid right-hand side: BENCHMARKS.md, 2026-12-18)."""
     model, G = law.model, law.G
-    if model == 4:
+    if model == TABLE_LAW:
         return table_kernel(a, b, N, mu, G, xi, eta, phi, law.values, law.axes)
     c = kalker_kernel(a, b, law.nu, law.kalker)
-    if model == 0:
+    if model == KALKER:
         ab = a * b
         r = np.sqrt(ab)
         return (
@@ -124,12 +159,12 @@ def creep_kernel(law, a, b, N, mu, xi, eta, phi, V):
             -G * ab * (c[1] * eta + r * c[2] * phi),
             -G * ab * (-r * c[2] * eta + ab * c[3] * phi),
         )
-    if model == 3:
+    if model == POLACH:
         return polach_kernel(
             Patch(a, b, N, mu), Creepage(xi, eta, phi), G, (c[0], c[1], c[2], c[3]), V, law.polach, law.extended
         )
     kred = 1.0
-    if model == 2:
+    if model == FASTSIM_MODIFIED:
         kred = spiryagin_factor(a, b, N, mu, G, c[0], xi, eta, phi, 0.54, 0.02, 0.64)
     dummy = law.kalker[0]  # cells are not recorded here: any 2-D view will do (no allocation in the loops)
     return fastsim_kernel(
@@ -196,7 +231,8 @@ def law_settings(
 ) -> LawSettings:
     """The creep law's settings that :func:`creep_forces` takes as keywords, with their defaults: shear modulus
     G (Pa), Poisson's ratio nu, the FASTSIM grid nx × ny and traction ``bound`` (parabolic | elliptic),
-    ``polach_extension`` = 'dry' | 'wet' for Polach's 2005 law (None: the 1999 method)."""
+    ``polach_extension`` = 'dry' | 'wet' or a user set {kA, kS, mu0, A, B} for Polach's 2005 law (None: the
+    1999 method)."""
     return LawSettings(G, nu, nx, ny, bound, polach_extension)
 
 
@@ -223,10 +259,9 @@ def creep_forces(model: str, a, b, N, xi, eta, phi, mu=0.3, V=None, distribution
     check_table_nu(model, nu)
     extended = polach_extension is not None
     if extended:
-        if model != "polach" or polach_extension not in POLACH_2005:
-            raise InputError(
-                f"polach_extension '{polach_extension}': only for model 'polach', one of {', '.join(POLACH_2005)}"
-            )
+        if model != "polach":
+            raise InputError(f"polach_extension {polach_extension!r}: only for model 'polach'")
+        pset = polach_set(polach_extension)  # a published set by name or a user set {kA, kS, mu0, A, B}
         if V is None:
             raise InputError("creep forces: the Polach 2005 extension needs the rolling speed V")
     arrs = np.broadcast_arrays(
@@ -241,7 +276,7 @@ def creep_forces(model: str, a, b, N, xi, eta, phi, mu=0.3, V=None, distribution
     )
     a_, b_, N_, mu_, xi_, eta_, phi_, V_ = (np.ascontiguousarray(x, dtype=float).ravel() for x in arrs)
     # creep_batch takes each contact's own μ; the law's μ is the first one's
-    law = contact_law(model, float(mu_[0]), G, nu, (nx, ny), bound, POLACH_2005[polach_extension] if extended else None)
+    law = contact_law(model, float(mu_[0]), G, nu, (nx, ny), bound, pset if extended else None)
     out = np.empty((a_.size, 3))
     creep_batch(law, a_, b_, N_, mu_, xi_, eta_, phi_, V_, out)
     shape = arrs[0].shape

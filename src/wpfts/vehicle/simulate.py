@@ -16,7 +16,7 @@ import h5py
 import numpy as np
 from scipy.interpolate import CubicSpline
 
-from wpfts.contact.creep import MODEL_ID, POLACH_2005, check_table_nu, contact_law
+from wpfts.contact.creep import MODEL_ID, check_table_nu, contact_law, polach_set
 from wpfts.dynamics import layout as K
 from wpfts.dynamics import rk4
 from wpfts.dynamics.arrays import ContactTable, TrackTable, VehicleArrays
@@ -103,32 +103,6 @@ def track_arrays(
         tab[:, 6] = ramp * CubicSpline(irr.s, c["cross_level"])(sc) / (2 * B_HALF)
         desc += f", irregularities: {irr.source} (gauge variation not used)"
     return TrackInput(tab, ds, L, desc)
-
-
-def polach_set(ext) -> tuple:
-    """(k_A, k_S, μ0, A, B) of Polach's 2005 extension: a published set by name ('dry', 'wet') or a user set
-    {kA, kS, mu0, A, B} (B in s/m)."""
-    if isinstance(ext, str):
-        if ext not in POLACH_2005:
-            raise InputError(
-                f"contact.polach_extension '{ext}': one of {', '.join(POLACH_2005)}, a mapping "
-                "{kA, kS, mu0, A, B}, or null"
-            )
-        return tuple(POLACH_2005[ext])
-    keys = ("kA", "kS", "mu0", "A", "B")
-    if not isinstance(ext, dict) or set(ext) != set(keys):
-        raise InputError(f"contact.polach_extension {ext!r}: a user set needs exactly the keys {', '.join(keys)}")
-    vals = tuple(float(ext[k]) for k in keys)
-    if not (
-        all(np.isfinite(vals))
-        and vals[0] > 0
-        and vals[1] > 0
-        and 0 < vals[2] < 1.5
-        and 0 < vals[3] <= 1
-        and vals[4] >= 0
-    ):
-        raise InputError(f"contact.polach_extension {ext!r}: needs kA, kS > 0, 0 < mu0 < 1.5, 0 < A <= 1, B >= 0")
-    return vals
 
 
 @dataclass

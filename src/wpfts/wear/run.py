@@ -29,6 +29,7 @@ import pandas as pd
 from wpfts.assess.cci import mbs_cci
 from wpfts.assess.safety import instability_limit
 from wpfts.assess.track_run import displacement_distribution, run_instability
+from wpfts.contact.creep import friction
 from wpfts.errors import StepTooLarge
 from wpfts.files import atomic_path
 from wpfts.geometry.conicity import nominal_conicity
@@ -41,7 +42,6 @@ from wpfts.stopping import StopRequested, stop_requests
 from wpfts.tables import write_csv_table, write_parquet
 from wpfts.vehicle.parameters import static_wheel_load
 from wpfts.vehicle.run import prepare_track_run
-from wpfts.vehicle.simulate import polach_set
 from wpfts.vehicle.step_limit import STEP_LIMIT
 from wpfts.wear.checkpoint import NAME as CHECKPOINT
 from wpfts.wear.checkpoint import file_hashes, fingerprint, load_checkpoint, save_checkpoint
@@ -320,8 +320,6 @@ def configured_wear(
             else f"reprofiling at {r['reprofiling_km']:.0f} km ({r['reprofiling_reason']})"
         )
 
-    ext = contact.get("polach_extension")
-    mu = float(polach_set(ext)[2] if ext else contact.get("mu", 0.3))  # the friction the runs use
     out.mkdir(parents=True, exist_ok=True)
     with stop_requests() as requested:
         hist = wear_evolution(
@@ -330,7 +328,7 @@ def configured_wear(
             measure,
             settings,
             r0=track_params.get("r0_mm", 460.0) * 1e-3,
-            mu=mu,
+            mu=friction(contact),  # the friction the runs use
             on_step=on_step,
             log=log,
             resume=resume,
