@@ -170,6 +170,9 @@ def test_run_outputs(test_run):
     for c in ("wt", "wf", "fsu", "Q", "H", "fde", "eta", "vcr", "Nmv", "CCI", "RD"):
         assert table[c].notna().all(), c
     assert (table.RD > 0).all() and (table.rd_status == "ok").all()
+    # the step guard (wpfts.vehicle.step_guard): every track run of the test case inside the creep forces' step
+    # limit at vehicle.dt_s, so none refined; each row says the step it ran at
+    assert (table.creep_step_p999 < 1.0).all() and (table.run_dt_s == 5e-4).all()
     # the test config starts the deceleration at 340 km/h: a profile stable there is reported as ">= 340"
     assert table.vcr_status.isin(["found", "found_carbody", "stable_at_v0"]).all()
     assert table.vcr_status.str.startswith("found").any()

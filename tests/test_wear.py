@@ -362,7 +362,7 @@ def test_a_run_that_derails_is_run_again_at_a_finer_step():
     from types import SimpleNamespace
 
     from wpfts.errors import StepTooLarge
-    from wpfts.wear.run import FINEST_STEP_S, run_refined
+    from wpfts.vehicle.step_guard import FINEST_STEP_S, run_refined
 
     def prepare(stable_below):  # a stand-in whose runs fail above a step
         def make(dt):
@@ -426,7 +426,7 @@ def test_a_state_starts_at_the_step_its_predecessors_creep_forces_allow():
     """A flange-wearing loop's states need a finer step than the loop's base for their creep forces (docs/model.md
     §15, §18); each state starts at the halving of the base step the previous state's creep rate allows, and
     at the base step again once the rate allows it."""
-    from wpfts.wear.run import FINEST_STEP_S, first_step
+    from wpfts.vehicle.step_guard import FINEST_STEP_S, first_step
 
     base = 1e-3
     assert first_step(base, None) == first_step(base, {}) == base

@@ -456,7 +456,7 @@ def _cmd_evaluate(args) -> int:
     _warn_step(res)
     obj = {c: None for c in names(paper=True)}
     status = res.status
-    extra = {}
+    extra = {"creep_step_p999": res.meta.get("creep_step_p999"), "run_dt_s": res.meta.get("dt")}
     if res.status == "ok":
         run = res.stored(as_written=True)  # the file's precision, as the workflow computes them
         tr = track_row(

@@ -51,6 +51,7 @@ UNITS = {
     "y1_max": "m",
     "distance": "m",
     "duration": "s",
+    "run_dt_s": "s",
 }
 #: EN 12299 floor positions, in the order of the run's floor channels
 POSITIONS = ("bogie1", "centre", "bogie2")
@@ -163,7 +164,12 @@ def track_row(
     status, reason = str(run.attrs.get("status", "ok")), str(run.attrs.get("reason", ""))
     # how near the run's step came to the creep forces' step limit (wpfts.vehicle.step_limit; > 1: the result
     # depends on the step), NaN for a run file written before 2026-12-21
-    row = {"status": status, "reason": reason, "creep_step_p999": float(run.attrs.get("creep_step_p999", np.nan))}
+    row = {
+        "status": status,
+        "reason": reason,
+        "creep_step_p999": float(run.attrs.get("creep_step_p999", np.nan)),
+        "run_dt_s": float(run.attrs.get("dt", np.nan)),  # below vehicle.dt_s: the step guard refined the run
+    }
     if status == "ok":
         row.update(track_objectives(run, static_wheel_load, name=name, include_spin=include_spin, pre=pre))
     else:

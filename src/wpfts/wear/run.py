@@ -42,7 +42,7 @@ from wpfts.stopping import StopRequested, stop_requests
 from wpfts.tables import write_csv_table, write_parquet
 from wpfts.vehicle.parameters import static_wheel_load
 from wpfts.vehicle.run import prepare_track_run
-from wpfts.vehicle.step_limit import STEP_LIMIT
+from wpfts.vehicle.step_guard import FINEST_STEP_S, first_step, run_refined
 from wpfts.wear.checkpoint import NAME as CHECKPOINT
 from wpfts.wear.checkpoint import file_hashes, fingerprint, load_checkpoint, save_checkpoint
 from wpfts.wear.evolution import UNITS, WearHistory, WearSettings, reprofiling, wear_evolution
@@ -95,75 +95,6 @@ def loop_vehicle(vehicle: dict, wear: dict) -> dict:
     dt = wear.get("dt_s")  # its range: the configuration schema
     out = {**vehicle, "output_hz": max(100.0, float(wear.get("sample_hz", 100.0)))}
     return out if dt is None else {**out, "dt_s": float(dt)}
-
-
-#: the finest step a loop's run is refined to when it derails, diverges or is suspect (:func:`run_refined`; the
-#: step tight curves with flange contact need with the default creep law, docs/model.md §15)
-FINEST_STEP_S = 1.25e-4
-
-
-def run_refined(prepare, dt: float, log=print, finest: float = FINEST_STEP_S, suspect=None):
-    """``prepare(dt).run()``, repeated at a finer step, down to ``finest``, where its step is in doubt:
-
-    * the run derails or diverges, its step is refused before it starts as too large for the state's creep
-      forces at the centred position (:class:`StepTooLarge`), or ``suspect(run)`` gives a reason: again at half
-      the step, and the first finer step whose run passes is halved once more and that run is taken (a step
-      that only just runs is not to be trusted: a flange-wearing state of docs/model.md §18 derailed at 1 ms
-      and ran at 0.5 ms with a ΣY RMS of 48 kN, at 0.25 ms with 4.9 kN);
-    * the creep forces' λ·dt over the run, from the patches it had, is above the step limit 1 for more than
-      0.1 % of its samples (``creep_step_p999``, :mod:`wpfts.vehicle.step_limit`; a worn flank in flange
-      contact: R3 of docs/model.md §18 at 3000 km ran at 1 ms with 2.71 and wore its flange 14 % slower than at
-      0.25 ms): again at the step that brings it to 1 (halved as often as needed), taken as it is.
-
-    Returns (run result, the step it took, the doubt of that run: None, or the reason that held at the finest
-    step); a step still refused at ``finest`` raises its :class:`StepTooLarge`."""
-
-    def attempt(dt):
-        """(run or refusal, reason to doubt it or None, the factor the next step divides by, margin needed)"""
-        try:
-            res = prepare(dt).run()
-        except StepTooLarge as e:
-            return e, f"refused ({e})", 2.0, True
-        if res.status in ("derailed", "diverged"):
-            return res, f"{res.status} ({res.reason})", 2.0, True
-        if res.status != "ok":
-            return res, None, 2.0, False
-        creep = res.meta.get("creep_step_p999", 0.0)
-        if creep > STEP_LIMIT:
-            why = f"the creep forces' λ·dt is {creep:.2f} over 0.1 % of the run (step limit {STEP_LIMIT:g})"
-            return res, why, 2.0 ** np.ceil(np.log2(creep / STEP_LIMIT)), False
-        return res, (suspect(res) if suspect is not None else None), 2.0, True
-
-    def finer(dt, factor):
-        return max(dt / factor, finest) if dt / 2 >= finest * (1 - 1e-9) else None
-
-    res, why, factor, margin = attempt(dt)
-    while why and (nxt := finer(dt, factor)) is not None:
-        log(f"the run at a step of {dt:g} s: {why}; again at {nxt:g} s")
-        dt = nxt
-        res, why, next_factor, next_margin = attempt(dt)
-        if not why:
-            if margin and dt / 2 >= finest * (1 - 1e-9):  # a step that only just passes: once more at half of it
-                log(f"the run at {dt:g} s passes; taken at {dt / 2:g} s")
-                dt /= 2
-                res, why, _, _ = attempt(dt)
-            break
-        factor, margin = next_factor, next_margin
-    if isinstance(res, StepTooLarge):
-        raise res
-    return res, dt, why
-
-
-def first_step(base_dt: float, previous: dict | None, finest: float = FINEST_STEP_S) -> float:
-    """The step a state's run starts at: the loop's ``base_dt``, or, after a state (its row ``previous``:
-    ``run_dt_s``, ``creep_step_p999``) whose creep forces were too stiff for it, the halving of ``base_dt`` that
-    the previous state's creep rate allows. The profile moves by 0.1 mm a step, its creep rate with it: a
-    flange-wearing loop would otherwise run nearly every state at the base step first only to refine it."""
-    p, dt = (previous or {}).get("creep_step_p999", np.nan), (previous or {}).get("run_dt_s", np.nan)
-    at_base = p / dt * base_dt if p > 0 and dt > 0 else 0.0  # the previous state's λ·dt at the base step
-    if not at_base > STEP_LIMIT:
-        return base_dt
-    return max(base_dt / 2.0 ** np.ceil(np.log2(at_base / STEP_LIMIT)), finest)
 
 
 def confirmed_states(rows: list, base_dt: float, limit_kN: float) -> list[str]:
