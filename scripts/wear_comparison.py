@@ -27,8 +27,10 @@ def main(snakemake, log):
         snakemake.output.table,
         f"long-term wear over {snakemake.params.total_km:.0f} km (rule wear): the state at the end; "
         "CCI_new: MBS-based CCI of the new profile (1/mm); sumY_rms_kN_max: the largest EN 14363 running-instability "
-        "ΣY RMS of any state's run (kN); reprofiling_km empty = no limit crossed; final = the loop reached the "
-        "configured mileage (else state says where and why it ended: its values are not the result at that mileage)",
+        "ΣY RMS of any state's run (kN); *_rate_mm_per_10000km_mean: the largest tread and flange wear rates of "
+        "each state, mean over the mileage (mm per 10 000 km); reprofiling_km empty = no limit crossed; final = the "
+        "loop reached the configured mileage (else state says where and why it ended: its values are not the result "
+        "at that mileage)",
     )
     plot_wear_comparison(curves, table, snakemake.output.figure, total_km=total)
     log.info("%s", table.to_string())

@@ -181,3 +181,13 @@ def test_the_cli_says_when_a_loop_ended_short_of_its_mileage(tmp_path, repo):
     assert r.returncode == 1 and "NOT the configured mileage: max_steps at" in r.stdout, r.stdout + r.stderr
     doc = json.loads((tmp_path / "w" / "summary.json").read_text())
     assert doc["status"] == "max_steps" and doc["total_km"] == 1500.0 and doc["km"][-1] < 1500.0
+
+
+def test_the_comparison_gives_each_loops_wear_rates_over_its_mileage():
+    """Fig. 14's table: the tread and flange rates of the states, each weighed by the mileage its step ran
+    (the last state ran none), by hand."""
+    s = {**DONE, "tread_rate_mm_per_10000km": [1.0, 3.0, 99.0], "flange_rate_mm_per_10000km": [0.0, None, 5.0]}
+    row = comparison_row(s, "baseline", 1500.0)
+    assert row["tread_rate_mm_per_10000km_mean"] == pytest.approx((1.0 * 700 + 3.0 * 800) / 1500)
+    assert row["flange_rate_mm_per_10000km_mean"] == 0.0  # the state without a value does not count
+    assert comparison_row(DONE, "baseline", 1500.0)["tread_rate_mm_per_10000km_mean"] is None

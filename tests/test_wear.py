@@ -681,3 +681,22 @@ def test_slip_table_file_is_checked(tmp_path):
         with pytest.raises(InputError, match=said) as e:
             S.load_table(path)
         assert "python -m wpfts.wear.slip_table" in str(e.value)
+
+
+def test_the_wear_rate_on_record_adds_up_to_the_worn_area(short_track):
+    """Each state's worn-area rate (mm² per 10 000 km) times its mileage step is the worn area the step adds,
+    to rounding; the tread and flange rates split the largest rate at y = −26 mm (EN 13715 C1*), the larger of
+    the two being it."""
+    cfg, simulate = short_track
+    wheel = wheel_profile("S1002", 1e-4)
+    s = WearSettings(total_km=3000.0, threshold_mm=0.05, save_km=(3000.0,))
+    h = wear_evolution(wheel, simulate, _measure, s, r0=0.46, mu=0.3, log=lambda m: None)
+    rows = pd.DataFrame(h.rows)
+    assert len(rows) >= 3
+    for k in range(len(rows) - 1):
+        r = rows.iloc[k]
+        added = rows.worn_area_mm2.iloc[k + 1] - r.worn_area_mm2
+        assert r.area_rate_mm2_per_10000km * r.step_km / 1e4 == pytest.approx(added, rel=1e-9)
+        top = max(r.tread_rate_mm_per_10000km, r.flange_rate_mm_per_10000km)
+        assert top == pytest.approx(r.max_rate_mm_per_10000km, rel=1e-12)
+    assert (rows.tread_rate_mm_per_10000km > 0).all()  # S1002 on the test track wears its tread

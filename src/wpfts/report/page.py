@@ -256,6 +256,8 @@ WEAR_COLUMNS = (
     "conicity_3mm_new",
     "conicity_3mm_worn",
     "CCI_new",
+    "tread_rate_mm_per_10000km_mean",
+    "flange_rate_mm_per_10000km_mean",
     "reprofiling_km",
     "reprofiling_reason",
 )

@@ -29,10 +29,11 @@ import pandas as pd
 
 from wpfts.errors import InputError
 from wpfts.objectives import names as objective_names
+from wpfts.profiles.en13715 import TREAD_FLANGE_BOUNDARY_M
 from wpfts.profiles.profile import Profile
 from wpfts.stopping import signal_name
 from wpfts.wear.archard import RunWear, WearLaw, run_wear
-from wpfts.wear.update import smooth_wear, worn_profile
+from wpfts.wear.update import arc_length, smooth_wear, worn_profile
 
 WHEEL_CHOICES = ("all", "leading")
 #: columns of the evolution table and their units
@@ -57,6 +58,9 @@ UNITS = {
     "creep_step_p999": "1",
     "step_km": "km",
     "max_rate_mm_per_10000km": "mm/10000km",
+    "tread_rate_mm_per_10000km": "mm/10000km",
+    "flange_rate_mm_per_10000km": "mm/10000km",
+    "area_rate_mm2_per_10000km": "mm^2/10000km",
     "smoothing_factor": "1",
     "wall_time_s": "s",
 }
@@ -155,6 +159,21 @@ def smoothed_rate(rw: RunWear, settings: WearSettings) -> tuple[np.ndarray, floa
     return d / (rw.distance * 1e-3), factor
 
 
+def rate_row(rate: np.ndarray, sigma: np.ndarray, profile: Profile) -> dict:
+    """A state's wear rate on record: the largest rate on the tread and on the flange (mm per 10 000 km; the
+    boundary: y = −26 mm of EN 13715, point C1* of the method) and the worn area's rate (mm² per 10 000 km), of
+    the smoothed ``rate`` (m/km) on the arc-length grid ``sigma`` (m) of ``profile``."""
+    n = min(rate.size, sigma.size)
+    r, y = rate[:n], np.interp(sigma[:n], arc_length(profile), profile.y)
+    flange = y < TREAD_FLANGE_BOUNDARY_M
+    dsig = float(sigma[1] - sigma[0]) if n > 1 else 0.0
+    return {
+        "tread_rate_mm_per_10000km": float(r[~flange].max() * 1e7) if (~flange).any() else 0.0,
+        "flange_rate_mm_per_10000km": float(r[flange].max() * 1e7) if flange.any() else 0.0,
+        "area_rate_mm2_per_10000km": float(r.sum() * dsig * 1e10),
+    }
+
+
 def _run_row(res) -> dict:
     """A state's row of its run: its integration step, s, and its creep forces' step figure (NaN for a run that
     does not say: a test's stand-in)."""
@@ -247,6 +266,7 @@ def wear_evolution(
             "run_status": "ok",
             **_run_row(res),
             "max_rate_mm_per_10000km": float(rate.max() * 1e7),
+            **rate_row(rate, rw.sigma, profile),
             "smoothing_factor": factor,
         }
         hist.rows.append(_state_row(km, step, profile, measure, run, depth, dsig, extra))
@@ -425,6 +445,19 @@ def wear_row(summary: dict, pid: str, total_km: float | None = None) -> dict:
     }
 
 
+def mileage_mean(summary: dict, key: str) -> float | None:
+    """The mean of a state's series ``key`` over the mileage: each state's value weighs the mileage its step
+    ran on it (the last state, which ran no step, none); None without a step or the series."""
+    km, v = summary.get("km") or [], summary.get(key) or []
+    n = min(len(km), len(v)) - 1
+    if n < 1:
+        return None
+    dk = np.diff(np.asarray(km[: n + 1], float))
+    x = np.asarray([np.nan if e is None else e for e in v[:n]], float)
+    ok = np.isfinite(x)
+    return float(np.sum(x[ok] * dk[ok]) / np.sum(dk[ok])) if ok.any() and np.sum(dk[ok]) > 0 else None
+
+
 def comparison_row(summary: dict, pid: str, total_km: float) -> dict:
     """The row of the wear comparison (the paper's Fig. 14 table) of one profile's summary: the state at the
     end, with ``final`` (the loop reached the configured ``total_km`` with status ok) and ``state`` (empty
@@ -449,6 +482,7 @@ def comparison_row(summary: dict, pid: str, total_km: float) -> dict:
         "conicity_3mm_worn": summary["conicity_3mm"][-1] if summary.get("conicity_3mm") else None,
         "CCI_new": summary["CCI"][0] if summary.get("CCI") else None,
         "sumY_rms_kN_max": max((v for v in summary.get("sumY_rms_kN", []) if v is not None), default=None),
+        **{f"{k}_mean": mileage_mean(summary, k) for k in ("tread_rate_mm_per_10000km", "flange_rate_mm_per_10000km")},
         "reprofiling_km": summary.get("reprofiling_km"),
         "reprofiling_reason": summary.get("reprofiling_reason", ""),
         "wall_time_s": summary.get("wall_time_s"),

@@ -48,7 +48,20 @@ from wpfts.wear.checkpoint import file_hashes, fingerprint, load_checkpoint, sav
 from wpfts.wear.evolution import UNITS, WearHistory, WearSettings, reprofiling, wear_evolution
 from wpfts.wear.update import arc_length
 
-SERIES = ("km", "max_depth_mm", "Sh_mm", "Sd_mm", "qR_mm", "hollow_mm", "conicity_3mm", "CCI", "sumY_rms_kN")
+SERIES = (
+    "km",
+    "max_depth_mm",
+    "Sh_mm",
+    "Sd_mm",
+    "qR_mm",
+    "hollow_mm",
+    "conicity_3mm",
+    "CCI",
+    "sumY_rms_kN",
+    "tread_rate_mm_per_10000km",
+    "flange_rate_mm_per_10000km",
+    "area_rate_mm2_per_10000km",
+)
 
 
 def profile_measures(track_params: dict, geometry: dict | None, cci: dict | None, static_wheel_load: float):
