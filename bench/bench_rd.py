@@ -5,10 +5,8 @@ and RD of two clearly different RSFT profiles (the α corners)."""
 import statistics
 import sys
 import time
-from pathlib import Path
 
-import yaml
-
+from wpfts.config import load as load_config
 from wpfts.flexible.run import prepare_rd_run, rd_row
 from wpfts.geometry.conicity import nominal_conicity
 from wpfts.geometry.contact import lateral_grid
@@ -25,7 +23,7 @@ def one(wheel, cfg, tp):
 
 
 def main(repeat: int = 3):
-    cfg = yaml.safe_load((Path(__file__).parents[1] / "config" / "config.yaml").read_text())
+    cfg = load_config(None)
     tp = track_params(cfg)
     base = wheel_profile("S1002", 1e-4)
     one(base, {**cfg, "rd": {**cfg["rd"], "revolutions": 1}}, tp)  # compile / cache load

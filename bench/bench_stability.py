@@ -6,18 +6,16 @@ critical speed and its wall time."""
 import statistics
 import sys
 import time
-from pathlib import Path
-
-import yaml
 
 from wpfts.assess.stability import CriticalSpeedSettings, constant_speed_check, critical_speed, linear_critical_speed
+from wpfts.config import load as load_config
 from wpfts.geometry.layout import track_params
 from wpfts.profiles import wheel_profile
 from wpfts.vehicle.run import vehicle_on_rails
 
 
 def main(repeat: int = 3):
-    cfg = yaml.safe_load((Path(__file__).parents[1] / "config" / "config.yaml").read_text())
+    cfg = load_config(None)
     model, wrt, settings = vehicle_on_rails(
         wheel_profile("S1002", 1e-4), track_params(cfg), cfg["contact"], cfg["vehicle"], cfg["geometry"]
     )

@@ -12,10 +12,8 @@ cheapest) is what the configured law costs inside the right-hand side.
 import argparse
 import statistics
 import time
-from pathlib import Path
 
-import yaml
-
+from wpfts.config import load as load_config
 from wpfts.geometry.layout import track_params
 from wpfts.profiles import wheel_profile
 from wpfts.track.irregularities import configured_irregularities
@@ -29,7 +27,7 @@ def main():
     ap.add_argument("--creep-model", nargs="+", default=[None], help="contact.creep_model values [the config's]")
     ap.add_argument("--km", type=float, default=None, help="run length, km [the whole track]")
     a = ap.parse_args()
-    cfg = yaml.safe_load((Path(__file__).parents[1] / "config" / "config.yaml").read_text())
+    cfg = load_config(None)
     tc = cfg["track"]
     lay = design_layout(tc["curves"], tc["straight_m"], tc["transitions"], tc["directions"])
     irr, _ = configured_irregularities(tc["irregularities"], lay.length, cfg["seeds"]["irregularities"])

@@ -6,10 +6,8 @@ update step of the loop (run, wear, smoothing, update, measures). Usage: .venv/b
 import statistics
 import sys
 import time
-from pathlib import Path
 
-import yaml
-
+from wpfts.config import load as load_config
 from wpfts.geometry.layout import track_params
 from wpfts.profiles import wheel_profile
 from wpfts.track.irregularities import configured_irregularities
@@ -19,7 +17,7 @@ from wpfts.wear.archard import run_wear
 from wpfts.wear.evolution import WearSettings
 
 n = int(sys.argv[1]) if len(sys.argv) > 1 else 3
-cfg = yaml.safe_load((Path(__file__).resolve().parents[1] / "config" / "config.yaml").read_text())
+cfg = load_config(None)
 tc = cfg["track"]
 layout = design_layout(tc["curves"], tc["straight_m"], tc["transitions"], tc["directions"])
 irr, _ = configured_irregularities(tc["irregularities"], layout.length, cfg["seeds"]["irregularities"])

@@ -12,12 +12,11 @@ cost in a run. Minimum of REPEAT timings each.
 
 import sys
 import time
-from pathlib import Path
 
 import numpy as np
-import yaml
 from numba import njit
 
+from wpfts.config import load as load_config
 from wpfts.contact.creep import creep_kernel
 from wpfts.dynamics import rk4
 from wpfts.dynamics.bodies import accelerations, suspension_forces, track_frames
@@ -73,7 +72,7 @@ def best_of(repeat, f, *args):
 
 def main():
     repeat = int(sys.argv[1]) if len(sys.argv) > 1 else 5
-    cfg = yaml.safe_load((Path(__file__).parents[1] / "config" / "config.yaml").read_text())
+    cfg = load_config(None)
     tc = cfg["track"]
     lay = design_layout(tc["curves"], tc["straight_m"], tc["transitions"], tc["directions"])
     irr, _ = configured_irregularities(tc["irregularities"], lay.length, cfg["seeds"]["irregularities"])

@@ -4,11 +4,9 @@ contact damping and the step — and what mode the limit cycle near v_cr is. Pri
 docs/model.md §16 quotes them. Usage: python bench/study_vcr_sensitivity.py [variant ...]"""
 
 import sys
-from pathlib import Path
-
-import yaml
 
 from wpfts.assess.stability import CriticalSpeedSettings, critical_speed
+from wpfts.config import load as load_config
 from wpfts.geometry.layout import track_params
 from wpfts.profiles import wheel_profile
 from wpfts.vehicle.run import vehicle_on_rails
@@ -32,7 +30,7 @@ VARIANTS = {
 
 
 def main(names):
-    cfg = yaml.safe_load((Path(__file__).parents[1] / "config" / "config.yaml").read_text())
+    cfg = load_config(None)
     wheel = wheel_profile("S1002", 1e-4)
     cs = CriticalSpeedSettings.from_config(cfg["critical_speed"])
     for name in names or VARIANTS:

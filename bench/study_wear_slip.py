@@ -15,11 +15,10 @@ Kalker's steady rolling, Hertz pressure) and applies the same map to its slips:
 
 import argparse
 import time
-from pathlib import Path
 
 import numpy as np
-import yaml
 
+from wpfts.config import load as load_config
 from wpfts.contact.fastsim import Creepage, FastsimCells, FastsimGrid, Patch, fastsim_kernel
 from wpfts.contact.kalker import TABLE, kalker_kernel
 from wpfts.wear.archard import (
@@ -159,7 +158,7 @@ def default_run(alpha=None):
     from wpfts.track.layout import design_layout
     from wpfts.vehicle.run import prepare_track_run
 
-    cfg = yaml.safe_load((Path(__file__).resolve().parents[1] / "config" / "config.yaml").read_text())
+    cfg = load_config(None)
     tc = cfg["track"]
     layout = design_layout(tc["curves"], tc["straight_m"], tc["transitions"], tc["directions"])
     irr, _ = configured_irregularities(tc["irregularities"], layout.length, cfg["seeds"]["irregularities"])

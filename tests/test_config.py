@@ -60,3 +60,33 @@ def test_every_cluster_job_has_its_slurm_resources():
     missing = rules - set(profile["set-resources"])
     assert rules and not missing, f"rules without SLURM resources: {sorted(missing)}"
     assert profile["set-resources"]["wear"]["runtime"] >= 120
+
+
+def test_the_settings_objects_take_their_defaults_from_the_schema():
+    """Every settings object built from a configuration reads its section by key, with no default of its own
+    (a section missing a key is an error naming it), and the dataclass defaults that library callers get
+    are the schema's: built from the schema's defaults, each equals its dataclass with no argument. So a
+    default changed in the schema and not in the code (or back) fails here."""
+    from wpfts.assess.stability import CriticalSpeedSettings
+    from wpfts.config import schema_defaults
+    from wpfts.errors import InputError
+    from wpfts.flexible.coupled import RDSettings
+    from wpfts.vehicle.run import settings_from_config
+    from wpfts.vehicle.simulate import RunSettings
+    from wpfts.wear.evolution import WearSettings
+
+    d = schema_defaults()
+    assert WearSettings.from_config(d["wear"], d["contact"]) == WearSettings()
+    assert settings_from_config(d["contact"], d["vehicle"]) == RunSettings()
+    assert RDSettings.from_config(d["rd"], d["vehicle"]) == RDSettings()
+    cs = {k: v for k, v in d["critical_speed"].items()}
+    assert CriticalSpeedSettings.from_config(cs) == CriticalSpeedSettings()
+    for build, section, key in (
+        (lambda w: WearSettings.from_config(w, d["contact"]), d["wear"], "threshold_mm"),
+        (lambda c: settings_from_config(c, d["vehicle"]), d["contact"], "mu"),
+        (lambda r: RDSettings.from_config(r, d["vehicle"]), d["rd"], "dt_s"),
+        (CriticalSpeedSettings.from_config, d["critical_speed"], "hold_s"),
+    ):
+        partial = {k: v for k, v in section.items() if k != key}
+        with pytest.raises(InputError, match=f"{key}: missing from the configuration"):
+            build(partial)

@@ -295,4 +295,5 @@ def test_a_user_polach_set_is_taken_wherever_a_named_one_is(capsys):
     by_name = json.loads(capsys.readouterr().out)
     assert main([*cli, ",".join(str(v) for v in POLACH_2005["dry"])]) == 0
     assert json.loads(capsys.readouterr().out) == by_name
-    assert friction({"mu": 0.3, "polach_extension": user}) == 0.55 and friction({"mu": 0.3}) == 0.3
+    assert friction({"mu": 0.3, "polach_extension": user}) == 0.55
+    assert friction({"mu": 0.3, "polach_extension": None}) == 0.3

@@ -133,18 +133,13 @@ from wpfts.flexible.oor import OOR, read_oor  # noqa: E402
 
 @pytest.fixture(scope="module")
 def rigid():
+    from wpfts.config import schema_defaults
+    from wpfts.geometry.layout import track_params
     from wpfts.profiles import wheel_profile
     from wpfts.vehicle.run import vehicle_on_rails
 
-    tp = {
-        "rail": "60E2",
-        "cant": "1:40",
-        "gauge_mm": 1435.0,
-        "gauge_depth_mm": 14.0,
-        "flange_back_mm": 1360.0,
-        "r0_mm": 460.0,
-    }
-    return vehicle_on_rails(wheel_profile("S1002", 1e-4), tp, {}, {})
+    d = schema_defaults()  # S1002 on 60E2 1:40, gauge 1435 mm, the schema's contact and vehicle
+    return vehicle_on_rails(wheel_profile("S1002", 1e-4), track_params(d), d["contact"], d["vehicle"])
 
 
 def _run(rigid, oor, revolutions=3.0):

@@ -24,9 +24,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import yaml
 
 from wpfts.assess.stability import CriticalSpeedSettings, critical_speed
+from wpfts.config import load as load_config
 from wpfts.flexible.run import prepare_rd_run, rd_row
 from wpfts.geometry.layout import track_params
 from wpfts.profiles import wheel_profile
@@ -70,7 +70,7 @@ def cpu() -> str:
 
 @pytest.fixture(scope="module")
 def cfg():
-    return yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+    return load_config(ROOT / "config" / "config.yaml")  # the paper's case, the schema's defaults filled in
 
 
 @pytest.fixture(scope="module")

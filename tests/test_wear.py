@@ -11,6 +11,7 @@ import pytest
 import yaml
 
 from wpfts.assess.usfd import STEEL_DENSITY
+from wpfts.config import load as load_config
 from wpfts.errors import InputError
 from wpfts.geometry.conicity import nominal_conicity
 from wpfts.geometry.layout import track_geometry, track_params
@@ -237,7 +238,7 @@ def test_reprofiling_mileage():
 
 @pytest.fixture(scope="module")
 def short_track(repo):
-    cfg = yaml.safe_load((repo / "config" / "test.yaml").read_text())
+    cfg = load_config(repo / "config" / "test.yaml")
     tc = cfg["track"]
     layout = design_layout(tc["curves"], tc["straight_m"], tc["transitions"], tc["directions"])
     irr, _ = configured_irregularities(tc["irregularities"], layout.length, cfg["seeds"]["irregularities"])
@@ -347,7 +348,8 @@ def test_the_loops_runs_take_their_own_step(repo):
     loop = loop_vehicle({"dt_s": 5e-4, "output_hz": 500.0, "speed_kmh": 200.0}, {"dt_s": 1e-3, "sample_hz": 100.0})
     assert loop == {"dt_s": 1e-3, "output_hz": 100.0, "speed_kmh": 200.0}
     assert loop_vehicle({"dt_s": 5e-4, "output_hz": 500.0}, {"dt_s": None, "sample_hz": 50.0})["dt_s"] == 5e-4
-    assert loop_vehicle({"dt_s": 5e-4, "output_hz": 500.0}, {"sample_hz": 50.0})["output_hz"] == 100.0
+    with pytest.raises(InputError, match="wear.dt_s: missing"):  # a section by hand: every key, no default
+        loop_vehicle({"dt_s": 5e-4, "output_hz": 500.0}, {"sample_hz": 50.0})
     assert load()["wear"]["dt_s"] == 1e-3
     cfg = load()
     cfg["wear"]["dt_s"] = 5e-3

@@ -532,7 +532,7 @@ def _cmd_wear(args) -> int:
     wear = dict(cfg["wear"])
     if args.km is not None:
         wear["total_km"] = args.km
-        wear["save_km"] = [k for k in (wear.get("save_km") or []) if k <= args.km] or [args.km]
+        wear["save_km"] = [k for k in (wear["save_km"] or []) if k <= args.km] or [args.km]
     if args.threshold is not None:
         wear["threshold_mm"] = args.threshold
     try:

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import copy
 import os
+from contextlib import contextmanager
 
 from wpfts.errors import InputError
 from wpfts.files import RESOURCES, read_yaml
@@ -80,3 +81,34 @@ def load(path: str | os.PathLike | None = None) -> dict:
         cfg = replace_whole(merge(cfg, user), user)
         source = str(path)
     return complete(cfg, source)
+
+
+def schema_defaults() -> dict:
+    """Every default the schema gives, as a configuration (sections as nested mappings): what a settings
+    object built from a configuration gets for a key nobody set."""
+
+    def walk(schema: dict):
+        out = copy.deepcopy(schema.get("default")) if "default" in schema else None
+        props = schema.get("properties")
+        if isinstance(props, dict):
+            out = out if isinstance(out, dict) else {}
+            for name, sub in props.items():
+                v = walk(sub) if isinstance(sub, dict) else None
+                if v is not None or (isinstance(sub, dict) and "default" in sub):
+                    out.setdefault(name, v)
+        return out
+
+    return walk(read_yaml(SCHEMA_FILE, "configuration schema"))
+
+
+@contextmanager
+def keys_of(name: str):
+    """Within: a key missing from the configuration section ``name`` (a section built by hand, not through
+    :func:`load` or :func:`complete`, which fill in the schema's defaults) is an :class:`InputError` naming it.
+    Settings objects read their section inside it, by key, with no default of their own."""
+    try:
+        yield
+    except KeyError as e:
+        raise InputError(
+            f"{name}.{e.args[0]}: missing from the configuration (complete it with wpfts.config.load or complete)"
+        ) from None

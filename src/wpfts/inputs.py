@@ -67,9 +67,9 @@ def check_track(config: dict) -> None:
     tc = config["track"]
     layout = _named(
         "track",
-        lambda: design_layout(tc["curves"], tc["straight_m"], tc.get("transitions", "shared"), tc.get("directions")),
+        lambda: design_layout(tc["curves"], tc["straight_m"], tc["transitions"], tc["directions"]),
     )
-    f = tc.get("irregularities", {}).get("file")
+    f = tc["irregularities"]["file"]
     if f:
         irr = _named("track.irregularities.file", lambda: read_irregularities(f))
         if irr.s[-1] < layout.length:
@@ -87,7 +87,7 @@ def check_weights(config: dict) -> None:
     cases = config["weights"]["cases"]
     if not cases:
         raise InputError("weights.cases: no weight case; name at least one (config/README.md)")
-    all_worn = config.get("wear", {}).get("profiles") == "all"
+    all_worn = config["wear"]["profiles"] == "all"
     for name, case in cases.items():
         if not isinstance(case, dict):
             raise InputError(f"weights.cases.{name}: {case!r} is not a mapping objective: weight")
@@ -98,12 +98,12 @@ def check_weights(config: dict) -> None:
                 f"weights.cases.{name}: weighs {', '.join(worn)}, the simulated long-term wear of every sample: "
                 "set wear.profiles: all (every sample worn over wear.total_km)"
             )
-        if "wear_depth" in case and config.get("wear", {}).get("stop_at_reprofiling"):
+        if "wear_depth" in case and config["wear"]["stop_at_reprofiling"]:
             raise InputError(
                 f"weights.cases.{name}: weighs wear_depth, the depth at wear.total_km, but wear.stop_at_reprofiling "
                 "ends a loop at its reprofiling: weigh reprofiling_km, or set wear.stop_at_reprofiling: false"
             )
-    pair = config["weights"].get("pareto", ())
+    pair = config["weights"]["pareto"]
     unknown = [c for c in pair if c not in names()]
     if unknown or len(set(pair)) != len(pair):
         raise InputError(
@@ -113,7 +113,7 @@ def check_weights(config: dict) -> None:
     worn = sorted(set(pair) & set(EXTRA_OBJECTIVES))
     if worn and not all_worn:
         raise InputError(f"weights.pareto: {', '.join(worn)} needs wear.profiles: all")
-    if "wear_depth" in pair and config.get("wear", {}).get("stop_at_reprofiling"):
+    if "wear_depth" in pair and config["wear"]["stop_at_reprofiling"]:
         raise InputError("weights.pareto: wear_depth is undefined with wear.stop_at_reprofiling: true")
 
 

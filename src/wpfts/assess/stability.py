@@ -89,6 +89,12 @@ class CriticalSpeedSettings:
         bad = [k for k in cfg if k not in known]
         if bad:
             raise InputError(f"critical_speed: unknown key(s) {', '.join(bad)}")
+        # the schema holds the defaults: a complete section only (segment_s, the run's chunk, is not a key)
+        missing = [k for k in known if k not in cfg and k != "segment_s"]
+        if missing:
+            raise InputError(
+                f"critical_speed.{missing[0]}: missing from the configuration (complete it with wpfts.config.load)"
+            )
         out = cls(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in cfg.items()})
         out.check()
         return out

@@ -107,7 +107,7 @@ def polach_set(ext) -> tuple:
 def friction(contact: dict) -> float:
     """The friction coefficient the runs of the config's ``contact`` section use: ``mu``, or μ0 of the Polach
     2005 set when ``polach_extension`` is set (the law's own friction at zero slip velocity)."""
-    ext = contact.get("polach_extension")
+    ext = contact["polach_extension"]
     return float(polach_set(ext)[2] if ext else contact["mu"])
 
 

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from wpfts.assess.usfd import STEEL_DENSITY, usfd_wear_rate
+from wpfts.config import keys_of
 from wpfts.dynamics import layout as K
 from wpfts.dynamics import rk4
 from wpfts.errors import InputError
@@ -62,20 +63,23 @@ class RDSettings:
 
     @classmethod
     def from_config(cls, rd: dict, vehicle: dict) -> "RDSettings":
-        speed = rd.get("speed_kmh") or vehicle.get("speed_kmh", 200.0)
-        return cls(
-            speed=float(speed) / 3.6,
-            revolutions=float(rd.get("revolutions", 10)),
-            settle_m=float(rd.get("settle_m", 4.0)),
-            oor_ramp_m=float(rd.get("oor_ramp_m", 2.0)),
-            dt=float(rd.get("dt_s", 8e-5)),
-            wheelset_f_max=float(rd.get("wheelset_f_max_hz", 1280.0)),
-            track_f_max=float(rd.get("track_f_max_hz", 600.0)),
-            wheelset_damping=float(rd.get("wheelset_damping_ratio", 0.01)),
-            contact_damping=float(rd.get("contact_damping_kNs_per_m", 0.0)) * 1e3,
-            bins=int(rd.get("bins", 720)),
-            margin_m=float(rd.get("margin_m", 6.0)),
-        )
+        """From the config's complete ``rd`` section (``speed_kmh`` null: the ``vehicle`` section's)."""
+        with keys_of("vehicle"):
+            speed = vehicle["speed_kmh"]
+        with keys_of("rd"):
+            return cls(
+                speed=float(rd["speed_kmh"] or speed) / 3.6,
+                revolutions=float(rd["revolutions"]),
+                settle_m=float(rd["settle_m"]),
+                oor_ramp_m=float(rd["oor_ramp_m"]),
+                dt=float(rd["dt_s"]),
+                wheelset_f_max=float(rd["wheelset_f_max_hz"]),
+                track_f_max=float(rd["track_f_max_hz"]),
+                wheelset_damping=float(rd["wheelset_damping_ratio"]),
+                contact_damping=float(rd["contact_damping_kNs_per_m"]) * 1e3,
+                bins=int(rd["bins"]),
+                margin_m=float(rd["margin_m"]),
+            )
 
     def check(self):
         bad = []

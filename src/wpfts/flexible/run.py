@@ -27,9 +27,9 @@ def prepare_rd_run(
         wrt,
         settings,
         RDSettings.from_config(rd, vehicle),
-        load_wheelset(rd.get("wheelset_file") or WHEELSET_FILE),
-        load_track(rd.get("track_file")),
-        read_oor(rd.get("oor_file")),
+        load_wheelset(rd["wheelset_file"] or WHEELSET_FILE),
+        load_track(rd["track_file"]),
+        read_oor(rd["oor_file"]),
     )
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from wpfts.config import keys_of
 from wpfts.geometry.contact import ContactTable, Wheelset, contact_table
 from wpfts.geometry.placement import PlacedRail, place_rail
 from wpfts.profiles.profile import Profile
@@ -43,12 +44,15 @@ def track_geometry(
 def track_params(config: dict) -> dict:
     """The keyword arguments of :func:`track_geometry` from a workflow config (its ``rail`` and ``wheelset``
     sections, mm) — what the workflow's geometry rules, the vehicle runs and the CLI all use."""
-    rail, ws = config.get("rail", {}), config.get("wheelset", {})
-    return {
-        "rail": rail.get("profile", "60E2"),
-        "cant": rail.get("cant", "1:40"),
-        "gauge_mm": rail.get("gauge_mm", 1435.0),
-        "gauge_depth_mm": rail.get("gauge_depth_mm", 14.0),
-        "flange_back_mm": ws.get("flange_back_mm", 1360.0),
-        "r0_mm": ws.get("r0_mm", 460.0),
-    }
+    with keys_of("rail"):
+        rail = config["rail"]
+        out = {
+            "rail": rail["profile"],
+            "cant": rail["cant"],
+            "gauge_mm": rail["gauge_mm"],
+            "gauge_depth_mm": rail["gauge_depth_mm"],
+        }
+    with keys_of("wheelset"):
+        ws = config["wheelset"]
+        out.update(flange_back_mm=ws["flange_back_mm"], r0_mm=ws["r0_mm"])
+    return out

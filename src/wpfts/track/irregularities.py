@@ -29,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
+from wpfts.config import keys_of
 from wpfts.errors import InputError
 
 COMPONENTS = ("vertical", "alignment", "cross_level", "gauge")
@@ -237,14 +238,11 @@ def configured_irregularities(irr_cfg: dict, length: float, seed: int) -> tuple[
     """The irregularities of a config's ``track.irregularities`` section over ``length`` m: the measured
     file if one is named (it must cover the track), else synthesised from the spectrum with ``seed``.
     Returns them and the spectrum's name (None for a file)."""
-    if irr_cfg.get("file"):
-        irr = read_irregularities(irr_cfg["file"])
+    with keys_of("track.irregularities"):
+        file, spec, step, band = irr_cfg["file"], irr_cfg["spectrum"], irr_cfg["step_m"], irr_cfg["wavelengths_m"]
+    if file:
+        irr = read_irregularities(file)
         if irr.s[-1] < length:
-            raise InputError(
-                f"irregularity file '{irr_cfg['file']}' covers {irr.s[-1]:.0f} m, the track is {length:.0f} m long"
-            )
+            raise InputError(f"irregularity file '{file}' covers {irr.s[-1]:.0f} m, the track is {length:.0f} m long")
         return irr, None
-    spec = irr_cfg.get("spectrum", "tbt3352")
-    return synthesise(
-        spec, length, irr_cfg.get("step_m", 0.25), tuple(irr_cfg.get("wavelengths_m", (2.0, 200.0))), seed
-    ), spec
+    return synthesise(spec, length, step, tuple(band), seed), spec

@@ -27,6 +27,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from wpfts.config import keys_of
 from wpfts.errors import InputError
 from wpfts.objectives import names as objective_names
 from wpfts.profiles.en13715 import TREAD_FLANGE_BOUNDARY_M
@@ -94,35 +95,39 @@ class WearSettings:
 
     @classmethod
     def from_config(cls, w: dict, contact: dict) -> "WearSettings":
-        """From the config's ``wear`` and ``contact`` sections (the contact model's G, ν, FASTSIM grid)."""
-        m = w.get("jendel_map") or {}
-        law = WearLaw(
-            law=w.get("law", "archard"),
-            hardness=w.get("hardness_GPa", 2.75) * 1e9,
-            k=tuple(float(m.get(k, d)) for k, d in (("k1", 350e-4), ("k2", 5.5e-4), ("k3", 35e-4), ("k4", 5.5e-4))),
-            p_seizure_H=m.get("p_seizure_H", 0.8),
-            v_bounds=(m.get("v1_m_s", 0.2), m.get("v2_m_s", 0.7)),
-            G=contact.get("G_GPa", 82.0) * 1e9,
-            nu=contact.get("nu", 0.28),
-            nx=int(contact.get("fastsim_grid", (20, 20))[0]),
-            ny=int(contact.get("fastsim_grid", (20, 20))[1]),
-            bound=contact.get("traction_bound", "parabolic"),
-            slip=w.get("slip", "exact"),
-        )
-        sm = w.get("smoothing") or {}
-        total = float(w.get("total_km", 150000.0))
-        save = w.get("save_km")
-        return cls(
-            total_km=total,
-            threshold_mm=float(w.get("threshold_mm", 0.1)),
-            wheels=w.get("wheels", "all"),
-            moving_mm=sm.get("moving_mm", 1.0),
-            lowess_mm=sm.get("lowess_mm", 3.0),
-            save_km=tuple(float(k) for k in (save if save is not None else (total,))),
-            sample_hz=w.get("sample_hz", 100.0),
-            max_steps=int(w.get("max_steps", 300)),
-            law=law,
-        )
+        """From the config's complete ``wear`` and ``contact`` sections (the contact model's G, ν, FASTSIM grid);
+        every value is the configuration's (the schema holds the defaults)."""
+        with keys_of("wear"):
+            m, sm, save = w["jendel_map"], w["smoothing"], w["save_km"]
+            total = float(w["total_km"])
+            kw = {
+                "law": w["law"],
+                "hardness": w["hardness_GPa"] * 1e9,
+                "k": tuple(float(m[k]) for k in ("k1", "k2", "k3", "k4")),
+                "p_seizure_H": m["p_seizure_H"],
+                "v_bounds": (m["v1_m_s"], m["v2_m_s"]),
+                "slip": w["slip"],
+            }
+            out = {
+                "total_km": total,
+                "threshold_mm": float(w["threshold_mm"]),
+                "wheels": w["wheels"],
+                "moving_mm": sm["moving_mm"],
+                "lowess_mm": sm["lowess_mm"],
+                "save_km": tuple(float(k) for k in (save if save is not None else (total,))),
+                "sample_hz": w["sample_hz"],
+                "max_steps": int(w["max_steps"]),
+            }
+        with keys_of("contact"):
+            grid = contact["fastsim_grid"]
+            kw.update(
+                G=contact["G_GPa"] * 1e9,
+                nu=contact["nu"],
+                nx=int(grid[0]),
+                ny=int(grid[1]),
+                bound=contact["traction_bound"],
+            )
+        return cls(**out, law=WearLaw(**kw))
 
     def wheel_rows(self, nw: int) -> list[int]:
         return list(range(2 * nw)) if self.wheels == "all" else [0, 1]

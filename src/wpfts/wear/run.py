@@ -29,6 +29,7 @@ import pandas as pd
 from wpfts.assess.cci import mbs_cci
 from wpfts.assess.safety import instability_limit
 from wpfts.assess.track_run import displacement_distribution, run_instability
+from wpfts.config import keys_of
 from wpfts.contact.creep import friction
 from wpfts.errors import StepTooLarge
 from wpfts.files import atomic_path
@@ -64,17 +65,19 @@ SERIES = (
 )
 
 
-def profile_measures(track_params: dict, geometry: dict | None, cci: dict | None, static_wheel_load: float):
+def profile_measures(track_params: dict, geometry: dict, cci: dict, static_wheel_load: float):
     """``measure(profile, run)`` of the loop: EN 15313 dimensions, the hollow depth, EN 15302 conicity at 3 mm
     (Annex B, on the configured rails, with roll); of the run (NaN without one): the MBS-based CCI and the
     EN 14363 running instability (ΣY RMS of the worst wheelset against its limit for ``static_wheel_load``, N)."""
-    g, c = geometry or {}, cci or {}
-    grid = lateral_grid(g.get("range_mm", 15.0), g.get("step_mm", 0.05))
+    with keys_of("geometry"):
+        grid, roll = lateral_grid(geometry["range_mm"], geometry["step_mm"]), geometry["roll"]
+    with keys_of("cci"):
+        window = cci["window_mm"]
 
     def measure(profile: Profile, run) -> dict:
         dims = flange_dimensions(profile).as_mm()
         hollow, y_hollow = hollow_depth(profile)
-        table = track_geometry(profile, **track_params).table(y=grid, roll=g.get("roll", True))
+        table = track_geometry(profile, **track_params).table(y=grid, roll=roll)
         out = {
             "Sh_mm": dims["Sh_mm"],
             "Sd_mm": dims["Sd_mm"],
@@ -88,7 +91,7 @@ def profile_measures(track_params: dict, geometry: dict | None, cci: dict | None
         }
         if run is not None:
             centres, dens, _ = displacement_distribution(run)
-            out["CCI"] = mbs_cci(table.y * 1e3, table["s_right"] * 1e3, centres, dens, c.get("window_mm", 0.1))["CCI"]
+            out["CCI"] = mbs_cci(table.y * 1e3, table["s_right"] * 1e3, centres, dens, window)["CCI"]
             out.update(run_instability(run, static_wheel_load))
         return out
 
@@ -105,8 +108,9 @@ def loop_vehicle(vehicle: dict, wear: dict) -> dict:
     at 150 000 km carries 6-7 %; recording only the samples the wear takes leaves its wear bit for bit the
     same and moves the state's CCI by < 0.1 % and its ΣY RMS by < 2 %. A run then takes 2.4-2.8 s instead of
     5.8-9.8 s (docs/model.md §18, ``bench/study_wear_step.py``)."""
-    dt = wear.get("dt_s")  # its range: the configuration schema
-    out = {**vehicle, "output_hz": max(100.0, float(wear.get("sample_hz", 100.0)))}
+    with keys_of("wear"):
+        dt, hz = wear["dt_s"], float(wear["sample_hz"])  # their ranges: the configuration schema
+    out = {**vehicle, "output_hz": max(100.0, hz)}
     return out if dt is None else {**out, "dt_s": float(dt)}
 
 
@@ -158,7 +162,8 @@ def write_history(hist: WearHistory, out: Path, summary: dict) -> None:
 def reprofiling_of(rows: list, limits: dict, wear: dict) -> dict:
     """:func:`reprofiling` with the config's limits: EN 15313 ``limits``, ``wear.conicity_limit`` and
     ``wear.hollow_limit_mm``."""
-    return reprofiling(rows, limits, wear.get("conicity_limit"), wear.get("hollow_limit_mm"))
+    with keys_of("wear"):
+        return reprofiling(rows, limits, wear["conicity_limit"], wear["hollow_limit_mm"])
 
 
 def summarise(hist: WearHistory, limits: dict, wear: dict, wall_time: float, name: str) -> dict:
@@ -167,7 +172,7 @@ def summarise(hist: WearHistory, limits: dict, wear: dict, wall_time: float, nam
     doc.update(reprofiling_of(rows, limits, wear))
     doc.update(
         steps=max((int(r["step"]) for r in rows), default=0),
-        total_km=float(wear.get("total_km", 150000.0)),
+        total_km=float(wear["total_km"]),
         wall_time_s=wall_time,
         status=hist.status,
         reason=hist.reason,
@@ -185,8 +190,8 @@ def configured_wear(
     irregularities,
     contact: dict,
     vehicle: dict,
-    geometry: dict | None,
-    cci: dict | None,
+    geometry: dict,
+    cci: dict,
     wear: dict,
     limits: dict,
     log=print,
@@ -200,7 +205,7 @@ def configured_wear(
     its checkpoint written and its results not: :class:`wpfts.stopping.StopRequested` is raised."""
     settings = WearSettings.from_config(wear, contact)
     vehicle = loop_vehicle(vehicle, wear)
-    q0 = static_wheel_load(vehicle.get("parameters"))
+    q0 = static_wheel_load(vehicle["parameters"])
     measure = profile_measures(track_params, geometry, cci, q0)
     key = fingerprint(
         wheel,
@@ -212,12 +217,12 @@ def configured_wear(
         vehicle={k: v for k, v in vehicle.items() if k != "keep_runs"},
         geometry=geometry,
         cci=cci,
-        files=file_hashes(vehicle.get("parameters"), track_params.get("rail")),
+        files=file_hashes(vehicle["parameters"], track_params["rail"]),
     )
     resume, why = (None, "a fresh start was asked") if fresh else load_checkpoint(out / CHECKPOINT, key, settings)
     log(f"wear loop: {why}" if resume else f"wear loop from 0 km: {why}")
 
-    base_dt = float(vehicle.get("dt_s", 5e-4))
+    base_dt = float(vehicle["dt_s"])
     limit_kN = instability_limit(q0) * 1e-3
     # the first state whose running instability a finer step confirmed: later ones are not confirmed again
     done = [r for r in resume.rows if r["step"] < resume.step] if resume else []  # the rows a resume keeps
@@ -255,7 +260,7 @@ def configured_wear(
         write_summary(summarise(h, limits, wear, h.wall_time, wheel.name), out / PROGRESS)
 
     def stop(rows):
-        if not wear.get("stop_at_reprofiling", False):
+        if not wear["stop_at_reprofiling"]:
             return None
         r = reprofiling_of(rows, limits, wear)
         return (
@@ -271,7 +276,7 @@ def configured_wear(
             simulate,
             measure,
             settings,
-            r0=track_params.get("r0_mm", 460.0) * 1e-3,
+            r0=track_params["r0_mm"] * 1e-3,
             mu=friction(contact),  # the friction the runs use
             on_step=on_step,
             log=log,
