@@ -29,11 +29,12 @@ def settings_from_config(contact: dict, vehicle: dict) -> RunSettings:
             "fastsim_grid": tuple(contact["fastsim_grid"]),
         }
     with keys_of("vehicle"):
-        run = {
-            "contact_damping": vehicle["contact_damping_kNs_per_m"] * 1e3,
-            "dt": vehicle["dt_s"],
-            "output_hz": vehicle["output_hz"],
-        }
+        run = {"contact_damping": vehicle["contact_damping_kNs_per_m"] * 1e3, "dt": vehicle["dt_s"]}
+    # the track run's record rate; the critical-speed and rigid–flexible runs record at their own rates and
+    # take only the vehicle keys of the model (the workflow's VEHICLE_MODEL, so that a change of
+    # vehicle.output_hz re-runs neither): their RunSettings keep the class's rate, which they do not use
+    if "output_hz" in vehicle:
+        run["output_hz"] = vehicle["output_hz"]
     return RunSettings(**law, **run)
 
 
