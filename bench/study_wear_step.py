@@ -21,7 +21,7 @@ import numpy as np
 
 from wpfts.assess.cci import mbs_cci
 from wpfts.assess.track_run import displacement_distribution, run_instability
-from wpfts.cli import _configured_inputs
+from wpfts.cli import configured_inputs
 from wpfts.geometry.contact import lateral_grid
 from wpfts.geometry.layout import track_geometry
 from wpfts.profiles import read_profile, wheel_profile
@@ -69,7 +69,7 @@ def main():
     ap.add_argument("--hz", type=float, default=None, help="record rate of the runs, Hz [vehicle.output_hz]")
     ap.add_argument("--config", default=None)
     a = ap.parse_args()
-    cfg, _, irr, vehicle = _configured_inputs(types.SimpleNamespace(config=a.config, wheel="S1002", rail="60E2"))
+    cfg, _, irr, vehicle = configured_inputs(types.SimpleNamespace(config=a.config, wheel="S1002", rail="60E2"))
     if a.hz is not None:
         vehicle["output_hz"] = a.hz
     settings = WearSettings.from_config(cfg["wear"], cfg["contact"])

@@ -17,7 +17,7 @@ from scipy.signal import welch
 
 from wpfts.assess.safety import instability_limit
 from wpfts.assess.track_run import run_instability
-from wpfts.cli import _configured_inputs
+from wpfts.cli import configured_inputs
 from wpfts.geometry.contact import lateral_grid
 from wpfts.geometry.layout import track_geometry
 from wpfts.profiles import read_profile, wheel_profile
@@ -62,7 +62,7 @@ def main():
     ap.add_argument("profiles", nargs="+")
     ap.add_argument("--config", default=None)
     a = ap.parse_args()
-    cfg, _, irr, vehicle = _configured_inputs(types.SimpleNamespace(config=a.config, wheel="S1002", rail="60E2"))
+    cfg, _, irr, vehicle = configured_inputs(types.SimpleNamespace(config=a.config, wheel="S1002", rail="60E2"))
     q0 = static_wheel_load(vehicle.get("parameters"))
     cols = ["hollow_mm", *(f"dr_{x:g}mm" for x in AT_MM), "sumY_rms_kN", "sumY_f0_Hz", "sumY_wheelset"]
     cols += ["y1_rms_mm", "two_patch_share", *(f"sumY_{lo:g}_{hi:g}Hz_kN" for lo, hi in BANDS_HZ)]

@@ -133,7 +133,7 @@ def test_an_option_not_given_takes_the_configs_value(tmp_path, command, option):
     x.yaml's rail.profile said. Given, the option wins."""
     import yaml
 
-    from wpfts.cli import SHADOWED, _configured_inputs, build_parser
+    from wpfts.cli import SHADOWED, configured_inputs, build_parser
 
     section, key = SHADOWED[option]
     config_value, given = {"wheel": ("S1002-h30-e30.5-6.7", "S1002"), "rail": ("60E1", "60E2")}[option]
@@ -145,7 +145,7 @@ def test_an_option_not_given_takes_the_configs_value(tmp_path, command, option):
 
     def resolved(argv):
         args = build_parser().parse_args(argv)
-        conf, wheel, _, _ = _configured_inputs(args)
+        conf, wheel, _, _ = configured_inputs(args)
         return {"wheel": wheel.name, "rail": conf["track_params"]["rail"]}[option], getattr(args, option)
 
     assert resolved(base) == (config_value, config_value)

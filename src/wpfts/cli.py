@@ -352,7 +352,7 @@ def _resolve_shadowed(args, cfg: dict) -> None:
             setattr(args, opt, cfg[section][key])
 
 
-def _configured_inputs(args, progress=None):
+def configured_inputs(args, progress=None):
     """(config with ``track_params``, wheel, irregularities, vehicle section) of ``--wheel`` on ``--rail`` over
     the track of ``--config`` (``--length-km`` applied; an option not given takes the config's value)."""
     from wpfts.geometry.layout import track_params
@@ -381,7 +381,7 @@ def _configured_run(args, progress=None):
     """(config, wheel, simulation) of ``--wheel`` on ``--rail`` over the track of ``--config``."""
     from wpfts.vehicle.run import prepare_track_run
 
-    cfg, wheel, irr, vehicle = _configured_inputs(args, progress)
+    cfg, wheel, irr, vehicle = configured_inputs(args, progress)
     sim = prepare_track_run(wheel, cfg["track_params"], cfg["track"], irr, cfg["contact"], vehicle, cfg["geometry"])
     return cfg, wheel, sim
 
@@ -528,7 +528,7 @@ def _cmd_wear(args) -> int:
     out = Path(args.out)
     if out.exists() and not out.is_dir():
         raise InputError(f"--out '{out}': exists and is not a directory")
-    cfg, wheel, irr, vehicle = _configured_inputs(args)
+    cfg, wheel, irr, vehicle = configured_inputs(args)
     wear = dict(cfg["wear"])
     if args.km is not None:
         wear["total_km"] = args.km
