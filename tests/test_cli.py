@@ -133,7 +133,7 @@ def test_an_option_not_given_takes_the_configs_value(tmp_path, command, option):
     x.yaml's rail.profile said. Given, the option wins."""
     import yaml
 
-    from wpfts.cli import SHADOWED, configured_inputs, build_parser
+    from wpfts.cli import SHADOWED, build_parser, configured_inputs
 
     section, key = SHADOWED[option]
     config_value, given = {"wheel": ("S1002-h30-e30.5-6.7", "S1002"), "rail": ("60E1", "60E2")}[option]
