@@ -1,4 +1,4 @@
-# WPFTS-open: the wheel profile fine-tuning workflow. Data flow and layout: docs/ and ../shared/DESIGN.md.
+# WPFTS-open: the wheel profile fine-tuning workflow. Data flow and layout: docs/architecture.md; the models: docs/model.md.
 # Run the paper's case: `make run` (snakemake --cores 2 on config/config.yaml). Config keys: config/README.md.
 import os
 
