@@ -336,9 +336,11 @@ def test_simulated_long_term_wear_as_weighted_objectives():
 
 
 def test_weighing_the_long_term_wear_needs_every_sample_worn():
+    from wpfts.config import schema_defaults
     from wpfts.inputs import check_weights
 
-    cfg = {"weights": {"cases": {"keep_shape": {"CCI": 50, "wear_depth": 50}}}, "wear": {"profiles": "recommended"}}
+    cfg = schema_defaults()  # a complete configuration: the workflow's checks read every key of it
+    cfg["weights"]["cases"] = {"keep_shape": {"CCI": 50, "wear_depth": 50}}
     with pytest.raises(InputError, match=r"weights.cases.keep_shape: weighs wear_depth.*wear.profiles: all"):
         check_weights(cfg)
     cfg["wear"]["profiles"] = "all"
@@ -349,5 +351,7 @@ def test_weighing_the_long_term_wear_needs_every_sample_worn():
         check_weights(cfg)
     cfg["weights"]["cases"]["keep_shape"] = {"CCI": 50, "reprofiling_km": 50}
     check_weights(cfg)
+    other = schema_defaults()
+    other["weights"].update(cases={"cci": {"CCI": 1}}, pareto=["vcr", "reprofiling_km"])
     with pytest.raises(InputError, match="weights.pareto: reprofiling_km needs wear.profiles: all"):
-        check_weights({"weights": {"cases": {"cci": {"CCI": 1}}, "pareto": ["vcr", "reprofiling_km"]}, "wear": {}})
+        check_weights(other)
