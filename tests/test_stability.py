@@ -52,6 +52,9 @@ def test_critical_speed_matches_constant_speed_runs(model, wrt):
     r = critical_speed(model, wrt, cs)
     assert r.status == "found" and r.bound == "="
     assert cs.v_low_kmh < r.vcr_kmh < cs.v0_kmh
+    # the run's creep step figure over its segments: about the track run's at 200 km/h scaled by 200/V (λ = C/V)
+    # at the default 0.5 ms, 0.37 there: inside the limit 1, and recorded (the stability row's vcr_creep_step_p999)
+    assert 0.1 < r.meta["creep_step_p999"] < 1.0
     # the envelope is below the threshold from v_cr on and above it just before
     i = np.searchsorted(-r.V, -r.vcr_kmh / 3.6)
     assert np.all(r.envelope[i:-100] < 0.5e-3) and r.envelope[i - 5] >= 0.5e-3

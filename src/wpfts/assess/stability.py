@@ -211,7 +211,7 @@ def critical_speed(
     s_last = sim.s_start + x[model.ws].min()
     t_exc = max(0.0, (cs.kick_start_m + cs.kick_length_m - s_last) / V0)
     thr = cs.threshold_mm * 1e-3
-    ts, Vs, ys, qs = [], [], [], []
+    ts, Vs, ys, qs, steps = [], [], [], [], []
     t0 = time.perf_counter()
     status, reason = "", ""
     while True:
@@ -221,6 +221,7 @@ def critical_speed(
         Vs.append(r.V)
         ys.append(r.y_rel[:, 0])
         qs.append(r.q[:, :, 0])
+        steps.append(r.meta.get("creep_step_p999", np.nan))  # each segment's creep step figure (step_limit)
         t, V, y = np.concatenate(ts), np.concatenate(Vs), np.concatenate(ys)
         if r.status != "ok":
             status, reason = r.status, r.reason
@@ -286,7 +287,13 @@ def critical_speed(
         env,
         wall,
         cs,
-        meta={"t_excitation_end": t_exc, "track": track.description},
+        meta={
+            "t_excitation_end": t_exc,
+            "track": track.description,
+            # the largest 99.9th percentile of the creep forces' λ·dt of any segment (> 1: the run's step is in
+            # doubt, wpfts.vehicle.step_limit; the deceleration run is not refined by the step guard)
+            "creep_step_p999": float(np.nanmax(steps)) if np.isfinite(steps).any() else float("nan"),
+        },
         cycle=cycle,
     )
 
@@ -479,6 +486,7 @@ ROW_UNITS = {
     "vcr_lin": "km/h",
     "f_lin": "Hz",
     "vcr_freq_Hz": "Hz",
+    "vcr_creep_step_p999": "1",
     "check_above_mm": "mm",
     "check_below_mm": "mm",
     "wall_time": "s",
@@ -503,6 +511,7 @@ def stability_row(model, wrt, cs: CriticalSpeedSettings, settings: RunSettings, 
         "vcr_lin": lin["vcr_lin"],
         "vcr_lin_bound": lin["bound"],
         "f_lin": lin["frequency_at_vcr_Hz"],
+        "vcr_creep_step_p999": res.meta["creep_step_p999"],
     }
     if check:
         row.update(
