@@ -78,12 +78,18 @@ def stale_parts(root: str | os.PathLike) -> list[Path]:
 def remove_stale_parts(root: str | os.PathLike, directory: str | os.PathLike = ".") -> list[Path]:
     """Remove the stale temporary files under ``root``, but only while no other Snakemake runs in
     ``directory`` (its jobs' temporary files are not stale). Returns the files removed."""
+    return _remove_while_idle(lambda: stale_parts(root), directory)
+
+
+def _remove_while_idle(listing, directory) -> list[Path]:
+    """Remove the files ``listing()`` gives, but only while no other Snakemake runs in ``directory`` (its
+    running jobs' files are neither stale nor killed). Returns the files removed."""
     if running_snakemake(directory):
         return []
-    parts = stale_parts(root)
-    for p in parts:
-        p.unlink(missing_ok=True)
-    return parts
+    files = listing()
+    for f in files:
+        f.unlink(missing_ok=True)
+    return files
 
 
 def _decoded(parts: list[str]) -> str | None:
@@ -116,12 +122,7 @@ def killed_outputs(directory: str | os.PathLike = ".") -> list[Path]:
 def remove_killed_outputs(directory: str | os.PathLike = ".") -> list[Path]:
     """Remove :func:`killed_outputs`, but only while no other Snakemake runs in ``directory`` (its running
     jobs' outputs are marked too). Returns the files removed."""
-    if running_snakemake(directory):
-        return []
-    files = killed_outputs(directory)
-    for f in files:
-        f.unlink(missing_ok=True)
-    return files
+    return _remove_while_idle(lambda: killed_outputs(directory), directory)
 
 
 def workdir(args: list[str]) -> Path:
