@@ -1,10 +1,18 @@
-"""Shared by the rule scripts: send logging and any error to the rule's log file."""
+"""Shared by the rule scripts: send logging and any error to the rule's log file; record each job's call
+beside its log (``<log>.job.json``) so that the script can be run again by hand on it, outside Snakemake:
 
+    .venv/bin/python scripts/recommend.py logs/test/recommend/all_equal.job.json
+
+That job then logs to the terminal and writes the job's outputs again (Snakemake sees them as newer than
+their dependants, which it re-runs on its next call)."""
+
+import json
 import logging
 import sys
 import time
 import traceback
 from contextlib import contextmanager
+from pathlib import Path
 
 import psutil
 
@@ -37,14 +45,98 @@ def optional_output(snakemake, name="figure"):
     return getattr(snakemake.output, name, None)
 
 
+#: the job record beside a job's log: ``logs/…/x.log`` → ``logs/…/x.job.json``
+JOB_SUFFIX = ".job.json"
+#: the parts of Snakemake's ``snakemake`` object a job record keeps (each a list with named entries)
+RECORDED = ("input", "output", "log", "params", "wildcards")
+
+
+class Named(list):
+    """A list whose named entries are also attributes and keys, as the parts of Snakemake's ``snakemake``
+    object are in a script (``snakemake.input.table``, ``snakemake.input["table"]``, ``snakemake.log[0]``)."""
+
+    def __init__(self, items, named: dict):
+        super().__init__(items)
+        self._named = dict(named)
+
+    def __getattr__(self, name):
+        try:
+            return self.__dict__["_named"][name]
+        except KeyError:
+            raise AttributeError(name) from None
+
+    def __getitem__(self, key):
+        return self._named[key] if isinstance(key, str) else super().__getitem__(key)
+
+    def items(self):
+        return self._named.items()
+
+
+def _plain(value):
+    """A value of a job's part as JSON takes it: lists of files as lists, the rest as they are."""
+    return [_plain(v) for v in value] if isinstance(value, list) else str(value) if hasattr(value, "flags") else value
+
+
+def record_job(snakemake) -> Path | None:
+    """Write the job's call (rule, threads and each of :data:`RECORDED`: its items and its named entries)
+    beside its log; None, and nothing written, when a param is not JSON (said in the log)."""
+    doc = {"rule": snakemake.rule, "threads": snakemake.threads}
+    for part in RECORDED:
+        nl = getattr(snakemake, part)
+        doc[part] = {"items": _plain(list(nl)), "named": {k: _plain(v) for k, v in nl.items()}}
+    path = Path(snakemake.log[0]).with_suffix(JOB_SUFFIX)
+    try:
+        text = json.dumps(doc, indent=1)
+    except TypeError as e:
+        logging.getLogger(snakemake.rule).warning("job not recorded for a run by hand: %s", e)
+        return None
+    path.write_text(text)
+    return path
+
+
+def recorded_job(path) -> object:
+    """The ``snakemake`` object of a job from its record (:func:`record_job`)."""
+    from types import SimpleNamespace
+
+    doc = json.loads(Path(path).read_text())
+    return SimpleNamespace(
+        rule=doc["rule"],
+        threads=doc["threads"],
+        **{part: Named(doc[part]["items"], doc[part]["named"]) for part in RECORDED},
+    )
+
+
+def _by_hand():
+    """The job of a script run by hand: its record, the one argument."""
+    if len(sys.argv) != 2 or not sys.argv[1].endswith(JOB_SUFFIX):
+        sys.exit(f"usage: python {sys.argv[0]} logs/<run>/<rule>/<job>{JOB_SUFFIX} (a job's record, beside its log)")
+    if not Path(sys.argv[1]).is_file():
+        sys.exit(f"{sys.argv[1]}: no such job record (a job writes it beside its log when it runs)")
+    job = recorded_job(sys.argv[1])
+    job.by_hand = True
+    return job
+
+
+# Snakemake puts its ``snakemake`` object in the script's globals before the script's first line; a script
+# run by hand (``python scripts/x.py <record>``) gets it here, from the job record, before it reads it: the
+# scripts stay as Snakemake runs them (a script's text is part of what Snakemake re-runs a job for)
+_main = sys.modules.get("__main__")
+if _main is not None and Path(getattr(_main, "__file__", "")).resolve().parent == Path(__file__).resolve().parent:
+    if not hasattr(_main, "snakemake"):
+        _main.snakemake = _by_hand()
+
+
 def run(snakemake, main):
-    """Call ``main(snakemake)`` with logging to ``snakemake.log[0]``; log and re-raise any error."""
+    """Call ``main(snakemake)`` with logging to ``snakemake.log[0]``, the job recorded beside it; log and
+    re-raise any error. A job run by hand (its record) logs to the terminal."""
+    by_hand = getattr(snakemake, "by_hand", False)
     logging.basicConfig(
-        filename=snakemake.log[0],
-        filemode="w",
+        **({"stream": sys.stderr} if by_hand else {"filename": snakemake.log[0], "filemode": "w"}),
         level=logging.INFO,
         format="%(asctime)s %(levelname)s %(message)s",
     )
+    if not by_hand:
+        record_job(snakemake)
     logging.captureWarnings(True)  # e.g. the points a measured profile's reader dropped, into the log
     log = logging.getLogger(snakemake.rule)
     # where a job's time goes (BENCHMARKS.md): the process start (interpreter, Snakemake's script preamble and
