@@ -1,7 +1,9 @@
 """How the aggregation over scenarios shapes the surrogate (issue 46; README "Operating scenarios"): on a finished
-scenario run's objective table, each weight case's leave-one-out error and recommendations with the table as
-run (each objective's weighted mean, then the method's min–max normalisation), with every scenario's objective
-min–max normalised before the weighted mean, and on the samples feasible in every scenario only. Nothing is
+scenario run's objective table, each weight case's leave-one-out error (absolute, and relative to the range of
+o over the samples, which differs between the variants) and recommendations: the method's objective o in each
+scenario, then its weighted mean (``weights.scenario_objective: per_scenario``, the default); o of each
+objective's weighted mean (``of_aggregates``); o of every scenario's objective min–max normalised before the
+weighted mean; and ``of_aggregates`` on the samples feasible in every scenario only. Nothing is
 simulated; the recommendations of the variants are not the workflow's (evaluate them with `wpfts profile` and
 `wpfts evaluate --config config/robust.yaml`).
 
@@ -19,7 +21,7 @@ import pandas as pd
 from wpfts.config import load
 from wpfts.objectives import names
 from wpfts.optimise.recommend import recommend_profiles
-from wpfts.scenarios import scenarios_of
+from wpfts.scenarios import objective_kwargs, scenarios_of
 
 
 def normalised_per_scenario(t: pd.DataFrame, scenarios, objectives) -> pd.DataFrame:
@@ -48,22 +50,29 @@ def main() -> None:
     scenarios = scenarios_of(cfg)
     t = pd.read_parquet(a.results / "objectives" / "table.parquet")
     objectives = [c for c in names() if c in t.columns]
+    robust = objective_kwargs(scenarios, {**cfg["weights"], "scenario_objective": "per_scenario"})
     variants = {
-        "as run (weighted mean)": t,
-        "normalised per scenario": normalised_per_scenario(t, scenarios, objectives),
-        "feasible samples only": t[(t.sid < 0) | t.feasible],
+        "o per scenario, mean": (t, robust),
+        "o of the means": (t, {}),
+        "normalised, then mean": (normalised_per_scenario(t, scenarios, objectives), {}),
+        "o of the means, feasible": (t[(t.sid < 0) | t.feasible], {}),
     }
     for case in a.cases:
-        for name, table in variants.items():
+        for name, (table, kwargs) in variants.items():
             r = recommend_profiles(
                 table,
                 cfg["weights"]["cases"][case],
                 cfg["design"]["bounds"],
                 cfg["seeds"]["pso"],
                 cfg["profiles"]["en15313_limits"],
+                **kwargs,
             )
+            span = max(r["o_samples"]) - min(r["o_samples"])
             recs = ", ".join(f"({x['alpha1']:.4f}, {x['alpha2']:.4f})" for x in r["recommendations"]) or "none"
-            print(f"{case:18s} {name:26s} LOO RMSE {r['loo_rmse']:8.3f}   recommendations {recs}")
+            print(
+                f"{case:18s} {name:25s} LOO RMSE {r['loo_rmse']:8.3f} ({100 * r['loo_rmse'] / span:5.1f} % of range)"
+                f"   recommendations {recs}"
+            )
 
 
 if __name__ == "__main__":

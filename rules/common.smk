@@ -230,6 +230,16 @@ SCENARIO_PARAMS = (
     else {}
 )
 
+# what the recommend rule needs to minimise the method's objective over the scenarios (none without)
+OBJECTIVE_PARAMS = (
+    {
+        "scenarios": SCENARIO_PARAMS["scenarios"],
+        "weights": {k: config["weights"][k] for k in ("aggregate", "scenario_objective")},
+    }
+    if SCENARIOS
+    else {}
+)
+
 
 if workflow.is_main_process:
     # temporary files of jobs killed in an earlier run (never results); kept while another run is active here

@@ -35,6 +35,7 @@ rule recommend:
     benchmark:
         f"{BENCH}/recommend/{{case}}.tsv"
     params:
+        **OBJECTIVE_PARAMS,
         case=lambda wc: config["weights"]["cases"][wc.case],
         bounds=config["design"]["bounds"],
         seed=config["seeds"]["pso"],

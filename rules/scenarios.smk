@@ -150,9 +150,7 @@ use rule recommend as recommend_reference with:
     benchmark:
         f"{BENCH}/reference/recommend/{{case}}.tsv"
     params:
-        case=lambda wc: config["weights"]["cases"][wc.case],
-        bounds=config["design"]["bounds"],
-        seed=config["seeds"]["pso"],
-        limits=config["profiles"]["en15313_limits"],
-        step_mm=config["baseline"]["step_mm"],
+        # keyword params of a `use rule` are merged into the base rule's: the reference table has one scenario
         scenario=REFERENCE,
+        scenarios=None,
+        weights=None,

@@ -13,7 +13,15 @@ from wpfts.optimise.rbf import read_networks
 from wpfts.optimise.recommend import exact_dimensions, recommend_profiles, usable_samples
 from wpfts.profiles import read_profile
 from wpfts.report.optimise import plot_message, plot_response
+from wpfts.scenarios import Scenario, objective_kwargs
 from wpfts.tables import read_parquet
+
+
+def _robust(p) -> dict:
+    """With scenarios, the objective over them (``weights.scenario_objective``)."""
+    if getattr(p, "scenarios", None) is None:
+        return {}
+    return objective_kwargs([Scenario(s["name"], s["weight"], {}) for s in p.scenarios], p.weights)
 
 
 def main(snakemake, log):
@@ -26,7 +34,9 @@ def main(snakemake, log):
     if (scenario := getattr(p, "scenario", None)) is not None:  # optimised on this scenario alone
         out["scenario"] = scenario
     try:
-        res = recommend_profiles(table, p.case, p.bounds, p.seed, p.limits, surrogates=surrogates, dimensions=dims)
+        res = recommend_profiles(
+            table, p.case, p.bounds, p.seed, p.limits, surrogates=surrogates, dimensions=dims, **_robust(p)
+        )
     except InputError as e:  # e.g. the case weighs an objective not computed yet: said, not fatal
         out.update(status="not computable", reason=str(e), recommendations=[])
         plot_message(snakemake.output.figure, f"weight case {case_name}: not computable\n{e}")

@@ -13,6 +13,7 @@ from wpfts.optimise.weights import (
     adaptive_weights,
     normalised,
     parse_weight_list,
+    scenario_objective,
     weight_vector,
     weighted_objective,
 )
@@ -210,6 +211,85 @@ def test_with_scenarios_an_en14363_limit_holds_in_every_scenario():
     P = np.array([[0.95 + 0.1 * v, 1.0] for v in (0.2, 0.4, 0.6, 0.8)])
     assert ok_mean(P).tolist() == [True] * 4 and ok_worst(P).tolist() == [True, True, False, False]
     assert text == ["Q < 110000"] and text_worst == ["Q < 110000 in every scenario"]
+
+
+def scenario_hand_table():
+    """hand_table in scenario 'a', and in 'b' with wt a thousandfold and over a wider relative range
+    (1, 2, 60: a heavy tail), the other objectives as in 'a'."""
+    t = hand_table()
+    out = pd.DataFrame({f"{c}@a": t[c] for c in OBJECTIVES})
+    for c in OBJECTIVES:
+        out[f"{c}@b"] = t[c]
+    out["wt@b"] = [1e3, 2e3, 60e3]
+    return out
+
+
+def test_the_objective_over_scenarios_is_the_methods_objective_in_each_aggregated():
+    """weights.scenario_objective per_scenario: Eq. 18 in each scenario on its own columns (its own adaptive
+    weights and min-max normalisation), then the scenarios' weighted mean, or the largest (b = 1), or a blend."""
+    t = scenario_hand_table()
+    case = {"wt": 25, "vcr": 50}
+    a, _ = weighted_objective(hand_table(), case)
+    # in b, wt: w_a = 59/21, wt# = 0, 1/59, 1; vcr as in a
+    b = 25 * (59e3 / 21e3) * np.array([0.0, 1 / 59, 1.0]) + 25 * np.array([1.0, 0.5, 0.0])
+    o, det = scenario_objective(t, case, [("a", 3.0), ("b", 1.0)], 0.0)
+    assert np.allclose(o, (3 * a + b) / 4, rtol=1e-12)
+    assert det["w_adaptive_per_scenario"]["b"]["wt"] == pytest.approx(59 / 21)
+    assert det["w_adaptive"]["wt"] == pytest.approx((3 * 1.0 + 59 / 21) / 4)
+    worst, _ = scenario_objective(t, case, [("a", 3.0), ("b", 1.0)], 1.0)
+    assert np.allclose(worst, np.maximum(a, b), rtol=1e-12)
+    half, _ = scenario_objective(t, case, [("a", 3.0), ("b", 1.0)], 0.5)
+    assert np.allclose(half, 0.5 * (3 * a + b) / 4 + 0.5 * np.maximum(a, b), rtol=1e-12)
+    # a scenario alone is the method's objective in it, whatever its weight; two equal scenarios likewise
+    alone, _ = scenario_objective(t, case, [("a", 7.0)], 0.3)
+    assert np.allclose(alone, a, rtol=1e-12)
+    t2 = t.assign(**{f"{c}@b": t[f"{c}@a"] for c in OBJECTIVES})
+    same, _ = scenario_objective(t2, case, [("a", 1.0), ("b", 5.0)], 0.7)
+    assert np.allclose(same, a, rtol=1e-12)
+    with pytest.raises(InputError, match="scenario 'c'"):
+        scenario_objective(t, case, [("a", 1.0), ("c", 1.0)], 0.0)
+
+
+def test_recommendations_over_scenarios_minimise_the_objective_over_them():
+    """recommend_profiles with scenarios fits its surrogate to scenario_objective's o (not to o of the
+    aggregate columns) and says each scenario's adaptive weights."""
+    from wpfts.optimise.recommend import recommend_profiles
+
+    t = synthetic_table(30)
+    for c in OBJECTIVES:
+        t[f"{c}@a"] = t[c]
+        t[f"{c}@b"] = t[c] * (1.0 + 0.5 * (t.alpha1 - 0.95))
+    case = {"wt": 1, "CCI": 1}
+    r = recommend_profiles(t, case, BOUNDS, 1, scenarios=[("a", 1.0), ("b", 2.0)], blend=0.0)
+    o, _ = scenario_objective(t, case, [("a", 1.0), ("b", 2.0)], 0.0)
+    assert np.allclose(r["o_samples"], o, rtol=1e-12) and set(r["w_adaptive_per_scenario"]) == {"a", "b"}
+    plain = recommend_profiles(t, case, BOUNDS, 1)
+    assert not np.allclose(plain["o_samples"], o) and "w_adaptive_per_scenario" not in plain
+
+
+def test_the_cli_recommends_over_the_scenarios_of_its_config(tmp_path, capsys):
+    """``wpfts recommend --config`` on a scenario run's table: the config's scenarios and
+    weights.scenario_objective, as the workflow's rule recommend."""
+    import json
+
+    import yaml
+
+    from wpfts.cli import main
+
+    t = synthetic_table(30)
+    for c in OBJECTIVES:
+        t[f"{c}@dry"] = t[c]
+        t[f"{c}@wet"] = t[c] * (1.0 + 0.5 * (t.alpha1 - 0.95))
+    f = tmp_path / "table.csv"
+    t.to_csv(f, index=False)
+    scenarios = {"dry": {"weight": 1}, "wet": {"weight": 2, "contact": {"mu": 0.2}}}
+    for setting, expect in (("per_scenario", True), ("of_aggregates", False)):
+        cfg = tmp_path / f"{setting}.yaml"
+        cfg.write_text(yaml.safe_dump({"scenarios": scenarios, "weights": {"scenario_objective": setting}}))
+        assert main(["recommend", "--table", str(f), "--config", str(cfg), "--weights", "wt=1,CCI=1", "--json"]) == 0
+        out = json.loads(capsys.readouterr().out)
+        o, _ = scenario_objective(t, {"wt": 1, "CCI": 1}, [("dry", 1.0), ("wet", 2.0)], 0.0)
+        assert np.allclose(out["o_samples"], o, rtol=1e-12) == expect, setting
 
 
 def test_a_recommended_profile_meets_the_flange_limit_with_its_own_dimensions(tmp_path, capsys):

@@ -11,12 +11,15 @@ import sys
 from pathlib import Path
 
 import h5py
+import numpy as np
 import pandas as pd
 import pytest
 import yaml
 from _testcfg import changed_config
 
 from wpfts.assess.stability import VCR_STEP_LIMIT
+from wpfts.optimise.recommend import usable_samples
+from wpfts.optimise.weights import scenario_objective, weighted_objective
 from wpfts.profiles import s1002, write_profile
 from wpfts.vehicle.step_limit import STEP_LIMIT
 
@@ -307,6 +310,27 @@ def test_snakemake_report(test_run):
     assert "RD (rigid" in z.read("snakemake-report/report.html").decode()  # the category (JSON-escaped dash)
 
 
+def test_a_job_runs_again_by_hand_from_its_record(test_run, tmp_path):
+    """Every job of the run left its call beside its log (scripts/_helpers.py); a rule's script run by hand on
+    that record (``python scripts/recommend.py logs/test/recommend/all_equal.job.json``) writes the job's
+    output again, the same, and logs to the terminal; without a record it says how it is called."""
+    wd, _ = test_run
+    shutil.copytree(wd, tmp_path, symlinks=True, dirs_exist_ok=True)
+    logs = list((tmp_path / "logs" / "test").rglob("*.log"))
+    assert logs and [p for p in logs if not p.with_suffix(".job.json").is_file()] == []
+    out = tmp_path / "results" / "test" / "optimisation" / "all_equal.json"
+    before = out.read_text()
+    out.unlink()
+    script = str(REPO / "scripts" / "recommend.py")
+    r = subprocess.run(
+        [sys.executable, script, "logs/test/recommend/all_equal.job.json"], cwd=tmp_path, capture_output=True, text=True
+    )
+    assert r.returncode == 0, r.stderr
+    assert out.read_text() == before and "case all_equal" in r.stderr
+    r = subprocess.run([sys.executable, script], cwd=tmp_path, capture_output=True, text=True)
+    assert r.returncode != 0 and "usage: python" in r.stderr and ".job.json" in r.stderr
+
+
 def test_second_dry_run_has_nothing_to_do(test_run):
     wd, cfg = test_run
     assert planned(wd, cfg) == {}
@@ -517,6 +541,17 @@ def test_scenarios_run_each_profile_in_each_and_aggregate(test_run, tmp_path):
     ver = pd.read_parquet(res / "optimisation" / "verification.parquet")
     assert len(ver) >= 1 and ver["RD@wet_60E1"].notna().all() and ver["RD@dry"].notna().all()
     assert "Operating scenarios" in (res / "report.html").read_text()
+    # the optimisation minimised the method's objective in each scenario, weighted (weights.scenario_objective);
+    # the reference case its objective in the first scenario alone
+    case = one_case["weights.cases"]["all_equal"]
+    rec = json.loads((res / "optimisation" / "all_equal.json").read_text())
+    o, _ = scenario_objective(usable_samples(t.reset_index()), case, [("dry", 3), ("wet_60E1", 1)], 0.0)
+    np.testing.assert_allclose(rec["o_samples"], o, rtol=1e-12)
+    ref = json.loads((res / "optimisation" / "reference" / "all_equal.json").read_text())
+    o_ref, _ = weighted_objective(
+        usable_samples(pd.read_parquet(res / "optimisation" / "reference" / "table.parquet")), case
+    )
+    np.testing.assert_allclose(ref["o_samples"], o_ref, rtol=1e-12)
     # wpfts evaluate with the same scenarios gives the table's numbers bit for bit, scenario by scenario and
     # the aggregate the optimisation saw
     out = tmp_path / "evaluate_scenarios.json"
@@ -538,6 +573,16 @@ def test_scenarios_run_each_profile_in_each_and_aggregate(test_run, tmp_path):
     assert jobs.get("objective_table") == 1 and not any(
         r.endswith("_scenario") or r.startswith(("track", "rd", "critical")) for r in jobs
     ), jobs
+    # the objective over the scenarios re-runs the robust optimisation alone
+    other = write_config(
+        tmp_path,
+        scenarios=SCENARIOS,
+        **one_case,
+        **{"wear.profiles": "none", "weights.scenario_objective": "of_aggregates"},
+    )
+    jobs = planned(tmp_path, other)
+    assert jobs.get("recommend") == 1 and not {"objective_table", "recommend_reference"} & set(jobs), jobs
+    assert not any(r.endswith("_scenario") or r.startswith(("track", "rd", "critical")) for r in jobs), jobs
     slow = {**SCENARIOS, "slow": {"weight": 1, "vehicle": {"speed_kmh": 180.0}}}
     cfg = write_config(tmp_path, scenarios=slow, **one_case, **{"wear.profiles": "none"})
     assert planned(tmp_path, cfg, table) == {

@@ -151,6 +151,15 @@ def blend(setting) -> float:
     return float(setting)
 
 
+def objective_kwargs(scenarios: list[Scenario], weights: dict) -> dict:
+    """The keyword arguments of :func:`wpfts.optimise.recommend.recommend_profiles` that make it minimise the
+    method's objective per scenario, aggregated (``weights.scenario_objective: per_scenario``); none without
+    scenarios or with ``of_aggregates`` (o of the table's aggregate columns)."""
+    if not scenarios or weights["scenario_objective"] != "per_scenario":
+        return {}
+    return {"scenarios": [(s.name, s.weight) for s in scenarios], "blend": blend(weights["aggregate"])}
+
+
 def blended(agg: dict, b: float):
     """(1 − b) mean + b worst of one objective's :func:`aggregate` (None when not computed)."""
     if agg["mean"] is None:

@@ -16,6 +16,7 @@ def cmd_recommend(args) -> int:
     from wpfts.optimise.recommend import exact_dimensions, recommend_profiles
     from wpfts.optimise.weights import parse_weight_list
     from wpfts.profiles import wheel_profile
+    from wpfts.scenarios import objective_kwargs, scenarios_of
 
     path = Path(args.table)
     if not path.is_file():
@@ -44,7 +45,11 @@ def cmd_recommend(args) -> int:
     if args.wheel:  # the samples' baseline: each recommended profile's own EN 15313 dimensions meet the limits
         step = cfg["baseline"]["step_mm"] * 1e-3
         dims = exact_dimensions(wheel_profile(args.wheel, step), step)
-    res = recommend_profiles(table, case, {"alpha1": b[:2], "alpha2": b[2:]}, args.seed, limits, dimensions=dims)
+    # a scenario run's table with the config's scenarios: the method's objective in each, aggregated
+    robust = objective_kwargs(scenarios_of(cfg), cfg["weights"]) if any("@" in c for c in table.columns) else {}
+    res = recommend_profiles(
+        table, case, {"alpha1": b[:2], "alpha2": b[2:]}, args.seed, limits, dimensions=dims, **robust
+    )
     if args.json:
         print(json.dumps({"case": label, **{k: v for k, v in res.items() if not k.startswith("_")}}))
         return 0

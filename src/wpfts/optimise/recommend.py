@@ -10,7 +10,7 @@ import wpfts.objectives as registry
 from wpfts.errors import InputError
 from wpfts.optimise.pso import recommend
 from wpfts.optimise.rbf import MIN_SAMPLES, RBFNetwork, fit_rbf
-from wpfts.optimise.weights import weighted_objective
+from wpfts.optimise.weights import scenario_objective, weighted_objective
 from wpfts.profiles import Profile, flange_dimensions, rsft
 
 
@@ -188,17 +188,22 @@ def recommend_profiles(
     feasible_only: bool = True,
     surrogates: dict | None = None,
     dimensions=None,
+    scenarios=None,
+    blend: float = 0.0,
 ) -> dict:
     """Recommendations for one weight case: surrogate LOO error, adaptive weights, (α1, α2) and predictions.
     With ``feasible_only`` the recommendations come from the region where the surrogates of the EN 15313
     dimensions and EN 14363 quantities meet their limits (those the table has). ``surrogates``: the
     per-objective networks of :func:`fit_surrogates` of this table (else they are fitted here, once).
     ``dimensions`` (:func:`exact_dimensions` of the samples' baseline): every recommended profile meets the
-    EN 15313 limits with its own dimensions, not only with their surrogates', and reports them."""
+    EN 15313 limits with its own dimensions, not only with their surrogates', and reports them.
+    ``scenarios`` ((name, weight) pairs, the table's ``<objective>@<name>`` columns): o is
+    :func:`~wpfts.optimise.weights.scenario_objective` with the worst-case share ``blend``, else Eq. (18) on
+    the table's objective columns."""
     t = usable_samples(table)
     if surrogates is None:  # one fit per column for the constraints and the predictions alike
         surrogates = fit_surrogates(t, bounds)
-    o, det = weighted_objective(t, case)
+    o, det = weighted_objective(t, case) if not scenarios else scenario_objective(t, case, scenarios, blend)
     A = t[["alpha1", "alpha2"]].to_numpy(float)
     net = fit_rbf(A, o, bounds)
     if feasible_only:
@@ -227,6 +232,7 @@ def recommend_profiles(
         "objectives": list(det["objectives"]),
         "w_adaptive": det["w_adaptive"],
         "w_manual": det["w_manual"],
+        **({"w_adaptive_per_scenario": det["w_adaptive_per_scenario"]} if scenarios else {}),
         "loo_rmse": net.loo_rmse,
         "samples": len(t),
         "o_samples": o.tolist(),

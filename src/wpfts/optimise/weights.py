@@ -141,3 +141,41 @@ def weighted_objective(table: pd.DataFrame, case: dict) -> tuple[np.ndarray, dic
     wa = adaptive_weights(M)
     o = normalised(M, cols) @ (wa * wm)
     return o, {"objectives": cols, "w_adaptive": dict(zip(cols, wa)), "w_manual": dict(zip(cols, wm))}
+
+
+def scenario_view(table: pd.DataFrame, name: str) -> pd.DataFrame:
+    """The objective columns of one operating scenario (``<objective>@<name>``) under their own names."""
+    cols = {c: f"{c}@{name}" for c in registry.names() if f"{c}@{name}" in table.columns}
+    if not cols:
+        raise InputError(f"objective table: no column of scenario '{name}' (<objective>@{name})")
+    return pd.DataFrame({c: table[col].to_numpy(float) for c, col in cols.items()}, index=table.index)
+
+
+def scenario_objective(table: pd.DataFrame, case: dict, scenarios, b: float) -> tuple[np.ndarray, dict]:
+    """o over operating scenarios (``weights.scenario_objective: per_scenario``): Eq. (18) in each scenario on
+    its own columns, with its own adaptive weights and min–max normalisation over the samples, then
+    (1 − b) × the weighted mean + b × the largest over the scenarios (``scenarios``: (name, weight) pairs;
+    ``b`` the share of the worst case, ``weights.aggregate``). A scenario whose range of an objective is wide
+    (a worn rail's flange wear) then counts as much as the others, not by its physical spread.
+    Returns (o, details: the objectives, the scenario-weighted mean adaptive weights, the manual weights,
+    and each scenario's adaptive weights)."""
+    if not scenarios:
+        raise InputError("scenario objective: no scenario")
+    per, det = [], {}
+    for name, _ in scenarios:
+        o_s, det_s = weighted_objective(scenario_view(table, name), case)
+        per.append(o_s)
+        det[name] = det_s
+    p = np.array([float(w) for _, w in scenarios])
+    p = p / p.sum()
+    O = np.column_stack(per)
+    o = (1.0 - b) * (O @ p) + b * O.max(axis=1)
+    first = det[scenarios[0][0]]
+    names = [n for n, _ in scenarios]
+    mean_wa = {c: float(sum(pk * det[n]["w_adaptive"][c] for n, pk in zip(names, p))) for c in first["objectives"]}
+    return o, {
+        "objectives": first["objectives"],
+        "w_adaptive": mean_wa,
+        "w_manual": first["w_manual"],
+        "w_adaptive_per_scenario": {n: d["w_adaptive"] for n, d in det.items()},
+    }

@@ -283,6 +283,14 @@ properties:
           - {enum: [mean, worst]}
           - {type: number, minimum: 0, maximum: 1}
         default: mean
+      scenario_objective:
+        description: >
+          with scenarios, the objective o the surrogate and PSO minimise: per_scenario = the method's o
+          (Eq. 18: adaptive weights and min-max normalisation over the samples) in each scenario, then
+          aggregated by weights.aggregate; of_aggregates = the method's o of each objective's aggregate
+          (docs/model.md "Operating scenarios")
+        enum: [per_scenario, of_aggregates]
+        default: per_scenario
   report:
     type: object
     default: {}
