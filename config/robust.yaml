@@ -4,7 +4,8 @@
 # optimises each weight case on the weighted mean over the scenarios (weights.aggregate) and beside it on the
 # first scenario alone, and verifies both kinds of recommendation in every scenario; `wpfts evaluate --wheel W
 # --config config/robust.yaml --out W.json` evaluates one profile the same way. Keys a scenario may override:
-# rail.profile, rail.mirror, rail.cant, rail.gauge_mm, contact.mu, vehicle.speed_kmh, seeds.irregularities
+# rail.profile, rail.mirror, rail.cant, rail.gauge_mm, contact.mu, vehicle.speed_kmh, seeds.irregularities,
+# geometry.step_mm
 # (config/README.md, "scenarios"). The weights stand for shares of the mileage; these are an example, set
 # your fleet's own. The first scenario is the reference of the single-scenario optimisation.
 run:
@@ -25,4 +26,11 @@ scenarios:
   # a measured worn rail (CONTACT's avg_low2.ban, a low rail with a flattened head and lipped faces; its
   # gauge face points to +X, hence mirror), laid on both rails of the whole track at 1:40: the wheel meets a
   # worn rail's contact geometry rather than a new one's
-  worn_rail: {weight: 2, rail: {profile: src/wpfts/resources/rails/avg_low2.ban, mirror: true}}
+  # worn gauge corner at 1:40, with contact tables at half the default lateral step: on this rail the
+  # contact jumps between two nearly equal gap minima, and at 0.05 mm where it jumps decides whether a
+  # profile wears its tread or its flange (S1002: wf 2.3 kJ at 0.05 mm, 240 kJ at 0.025 mm; 0.025 and
+  # 0.0125 mm agree within 0.2 %, docs/model.md §6); the new rails are converged at 0.05 mm
+  worn_rail:
+    weight: 2
+    rail: {profile: src/wpfts/resources/rails/avg_low2.ban, mirror: true}
+    geometry: {step_mm: 0.025}

@@ -42,6 +42,9 @@ def test_a_scenario_shares_the_jobs_that_read_none_of_its_keys():
     assert [same_jobs(base, wet, k) for k in kinds] == [True, True, False, False, False]
     assert [same_jobs(base, slow, k) for k in kinds] == [True, True, False, True, False]
     assert [same_jobs(base, rail, k) for k in kinds] == [True, False, False, False, False]
+    # a finer contact table (a measured worn rail, docs/model.md §6): its own tables and every run on them
+    fine = scenario_config(base, Scenario("fine", 1.0, {"geometry": {"step_mm": 0.025}}))
+    assert [same_jobs(base, fine, k) for k in kinds] == [True, False, False, False, False]
     assert all(same_jobs(base, scenario_config(base, Scenario("same", 2.0, {})), k) for k in kinds)
 
 

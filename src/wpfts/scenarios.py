@@ -2,8 +2,9 @@
 
 A config's ``scenarios`` section names scenarios, each a ``weight`` (> 0) and the config keys it overrides:
 the rail (profile name or file, ``mirror`` for a file whose gauge face points to +y, inclination ``cant``,
-``gauge_mm``), the friction coefficient ``contact.mu``, the speed of the runs ``vehicle.speed_kmh`` and the
-irregularity seed ``seeds.irregularities`` (:data:`OVERRIDABLE`). ``null`` (the default) is the paper's single
+``gauge_mm``), the friction coefficient ``contact.mu``, the speed of the runs ``vehicle.speed_kmh``, the
+irregularity seed ``seeds.irregularities`` and the contact tables' lateral step ``geometry.step_mm``
+(:data:`OVERRIDABLE`). ``null`` (the default) is the paper's single
 operating point.
 Every scenario is checked when it is read (:func:`scenarios_of`): a known key, a positive weight, a
 configuration the schema accepts and a rail that reads, each error naming the scenario and the key.
@@ -32,16 +33,19 @@ OVERRIDABLE = {
     "contact": ("mu",),
     "vehicle": ("speed_kmh",),
     "seeds": ("irregularities",),
+    "geometry": ("step_mm",),
 }
-_RAIL = tuple(("rail", k) for k in OVERRIDABLE["rail"])
+#: what the contact tables read: the rail and the tables' lateral step (a measured worn rail needs a finer
+#: step than the new rails: docs/model.md §6)
+_TABLES = (*(("rail", k) for k in OVERRIDABLE["rail"]), ("geometry", "step_mm"))
 #: the overridable keys each kind of job depends on (the others it does not read): the irregularities, the
 #: contact tables, the track run (and its objectives, CCI), the deceleration run, the rigid–flexible run
 DEPENDS = {
     "track": (("seeds", "irregularities"),),
-    "geometry": _RAIL,
-    "run": (*_RAIL, ("contact", "mu"), ("vehicle", "speed_kmh"), ("seeds", "irregularities")),
-    "stability": (*_RAIL, ("contact", "mu")),
-    "rd": (*_RAIL, ("contact", "mu"), ("vehicle", "speed_kmh")),
+    "geometry": _TABLES,
+    "run": (*_TABLES, ("contact", "mu"), ("vehicle", "speed_kmh"), ("seeds", "irregularities")),
+    "stability": (*_TABLES, ("contact", "mu")),
+    "rd": (*_TABLES, ("contact", "mu"), ("vehicle", "speed_kmh")),
 }
 #: a scenario's name: it goes into file names
 NAME = re.compile(r"[A-Za-z0-9_]+")
