@@ -14,6 +14,10 @@ run:
 # of recommendation (about twice the default case's loops, hours on two cores)
 wear:
   profiles: none
+# feasible only with a running-stability reserve of 10 % above the operating speed in every scenario
+# (v_cr >= 1.1 x 200 km/h): the worn rail brings v_cr down to about 220-245 km/h
+profiles:
+  vcr_margin: 1.1
 scenarios:
   # the paper's operating point: 60E2 at 1:40, standard gauge, dry rail (mu = 0.3)
   paper_60E2_dry: {weight: 4}

@@ -230,6 +230,20 @@ SCENARIO_PARAMS = (
     else {}
 )
 
+# the running-stability limit (profiles.vcr_margin x each scenario's speed, km/h; "" the base) the objective
+# table and the verification hold v_cr to; none (and no param) when the margin is null
+VCR_MARGIN = config["profiles"]["vcr_margin"]
+STABILITY_PARAMS = (
+    {}
+    if VCR_MARGIN is None
+    else {
+        "vcr_limits": {
+            name: VCR_MARGIN * c["vehicle"]["speed_kmh"]
+            for name, c in (SCENARIO_CFG.items() if SCENARIOS else [("", config)])
+        }
+    }
+)
+
 # what the recommend rule needs to minimise the method's objective over the scenarios (none without)
 OBJECTIVE_PARAMS = (
     {

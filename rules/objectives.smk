@@ -179,5 +179,6 @@ rule objective_table:
         f"{BENCH}/objective_table.tsv"
     params:
         **SCENARIO_PARAMS,
+        **STABILITY_PARAMS,
     script:
         "../scripts/objective_table.py"

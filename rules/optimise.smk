@@ -83,6 +83,7 @@ rule verification:
         f"{LOGS}/verification.log",
     params:
         **SCENARIO_PARAMS,
+        **STABILITY_PARAMS,
         limits=config["profiles"]["en15313_limits"],
     script:
         "../scripts/verification.py"

@@ -37,6 +37,13 @@ class Stages:
         return ", ".join(f"{k} {v:.2f} s" for k, v in self.times.items())
 
 
+def stability_limit(snakemake, scenario: str = ""):
+    """The running-stability limit of ``scenario`` ("" the base), km/h (``profiles.vcr_margin`` × its speed),
+    or None when the margin is null (the rule then has no ``vcr_limits`` param)."""
+    limits = getattr(snakemake.params, "vcr_limits", None)
+    return None if limits is None else limits[scenario]
+
+
 def optional_output(snakemake, name="figure"):
     """The path of output `name`, or None in a rule variant that does not declare it: the figures in the
     "_nofig" variants (report.profile_figures), the run file in track_run_objectives and the objective rows in

@@ -1,7 +1,7 @@
 """Rule objective_table: all profiles × all computed objectives in one table (Parquet with units, CSV)."""
 
 import pandas as pd
-from _helpers import run
+from _helpers import run, stability_limit
 
 from wpfts.assess.table import missing_objectives, objective_table, table_units
 from wpfts.assess.track_run import UNITS as TRACK_UNITS
@@ -24,7 +24,7 @@ def _table(snakemake, profiles, suffix=""):
     parts = {part: _rows(snakemake.input[part + suffix]) for part in PARTS}
     if snakemake.input.wear:  # wear.profiles: all, every sample's long-term wear (the base scenario's)
         parts["wear"] = wear_rows(snakemake.input.wear)
-    return objective_table(profiles, parts)
+    return objective_table(profiles, parts, stability_limit(snakemake, suffix[1:]))
 
 
 def main(snakemake, log):

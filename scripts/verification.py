@@ -4,8 +4,9 @@ limits)."""
 
 import numpy as np
 import pandas as pd
-from _helpers import run
+from _helpers import run, stability_limit
 
+from wpfts.assess.table import with_stability_limit
 from wpfts.objectives import names as objective_names
 from wpfts.profiles import check_limits, flange_dimensions, read_profile
 from wpfts.scenarios import Scenario, blend, scenario_columns, scenario_table
@@ -24,7 +25,7 @@ def _simulated(snakemake, suffix=""):
         sim = sim.merge(_rows(snakemake.input[part + suffix]), on="pid", how="left")
     if snakemake.input.wear:  # wear.profiles: all: the recommendations' simulated long-term wear (the base's)
         sim = sim.merge(wear_rows(snakemake.input.wear), on="pid", how="left")
-    return sim
+    return with_stability_limit(sim, stability_limit(snakemake, suffix[1:]))
 
 
 def main(snakemake, log):
@@ -79,7 +80,9 @@ def main(snakemake, log):
                     }
                 )
         row.update({k: s[k] for k in scenario_columns(sim, objective_names())})
-        row["feasible"] = row["en15313_ok"] and row["safety_ok"]
+        if "stability_ok" in s.index:  # profiles.vcr_margin: v_cr held to its limit (in every scenario)
+            row.update(stability_ok=bool(s["stability_ok"]), vcr_reserve=s["vcr_reserve"])
+        row["feasible"] = row["en15313_ok"] and row["safety_ok"] and row.get("stability_ok", True)
         wide.append(row)
     cols = ["rid", "case", "region", "alpha1", "alpha2", "status", "feasible"]  # kept when nothing was recommended
     write_parquet(pd.DataFrame(wide) if wide else pd.DataFrame(columns=cols), snakemake.output.table, {})

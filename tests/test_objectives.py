@@ -84,3 +84,35 @@ def test_a_new_objective_reaches_the_table_the_weights_and_the_report(monkeypatc
     assert "toy [mm]" in html
     with pytest.raises(InputError, match="unknown objective"):
         objective_columns({"toy2": 1.0})
+
+
+def test_a_profile_below_the_stability_limit_is_infeasible():
+    """profiles.vcr_margin: the table carries the limit, the reserve v_cr − limit and stability_ok; a profile
+    whose v_cr is below the limit (or not computed) is infeasible, one at it feasible; without a limit the
+    table is as before."""
+    from wpfts.assess.table import with_stability_limit
+
+    pids = ["baseline", "s0", "s1", "s2"]
+    track = pd.DataFrame({"pid": pids, "safety_ok": True})
+    stability = pd.DataFrame({"pid": pids, "vcr": [250.0, 219.9, 220.0, np.nan]})
+    plain = objective_table(_profiles(), {"track": track, "stability": stability})
+    assert plain.feasible.tolist() == [True] * 4 and "vcr_reserve" not in plain.columns
+    t = objective_table(_profiles(), {"track": track, "stability": stability}, vcr_limit_kmh=220.0)
+    assert t.vcr_reserve.tolist()[:3] == pytest.approx([30.0, -0.1, 0.0], abs=1e-12)
+    assert t.stability_ok.tolist() == [True, False, True, False] and t.feasible.tolist() == t.stability_ok.tolist()
+    assert (t.vcr_limit == 220.0).all() and table_units(t)["vcr_reserve"] == "km/h"
+    with pytest.raises(InputError, match="vcr_margin"):
+        with_stability_limit(track, 220.0)
+
+
+def test_evaluate_holds_vcr_to_the_configs_stability_limit():
+    """``wpfts evaluate`` says the limit, the reserve and stability_ok as the objective table does."""
+    from wpfts.cli.vehicle import _stability_limit
+    from wpfts.config import load
+
+    cfg = load(None)
+    assert _stability_limit(cfg, 250.0) == {}
+    cfg["profiles"]["vcr_margin"] = 1.1
+    got = _stability_limit(cfg, 219.0)
+    assert got["vcr_limit"] == pytest.approx(220.0) and got["vcr_reserve"] == pytest.approx(-1.0)
+    assert got["stability_ok"] is False and _stability_limit(cfg, None)["stability_ok"] is False

@@ -292,6 +292,18 @@ def test_the_cli_recommends_over_the_scenarios_of_its_config(tmp_path, capsys):
         assert np.allclose(out["o_samples"], o, rtol=1e-12) == expect, setting
 
 
+def test_the_recommendations_hold_the_stability_reserve():
+    """profiles.vcr_margin: the surrogate of the reserve v_cr − limit is held at 0 or above (synthetic v_cr =
+    400 − 50 r² km/h about the optimum, limit 395: feasible within r² ≤ 0.1)."""
+    from wpfts.optimise.recommend import feasibility, fit_surrogates
+
+    t = synthetic_table(40)
+    t["vcr_limit"], t["vcr_reserve"] = 395.0, t["vcr"] - 395.0
+    ok, text = feasibility(t, BOUNDS, None, fit_surrogates(t, BOUNDS))
+    P = np.array([[0.95 + 0.1 * 0.3, 0.98 + 0.04 * 0.6], [0.95 + 0.1 * 1.0, 0.98]])
+    assert ok(P).tolist() == [True, False] and text == ["vcr >= 395"]
+
+
 def test_a_recommended_profile_meets_the_flange_limit_with_its_own_dimensions(tmp_path, capsys):
     # The optimum lies on the Sd limit and the samples' Sd is that of S1002's RSFT profiles minus 0.05 mm (a
     # surrogate that errs low, as an interpolation does by a little): by its surrogate the recommendation is

@@ -392,6 +392,25 @@ def test_weight_change_reruns_no_sample_simulation(test_run):
     }
 
 
+def test_a_stability_margin_reruns_no_simulation_and_holds_vcr_to_it(test_run, tmp_path):
+    """profiles.vcr_margin on a finished run: no simulation re-runs; the objective table holds every profile's
+    v_cr to margin × speed (feasible = as before and v_cr at or above the limit)."""
+    wd, _ = test_run
+    shutil.copytree(wd, tmp_path, symlinks=True, dirs_exist_ok=True)
+    table = tmp_path / "results" / "test" / "objectives" / "table.parquet"
+    before = pd.read_parquet(table).set_index("sid")
+    speed = changed_config({})["vehicle"]["speed_kmh"]
+    margin = max(1.0, float(before.vcr.median()) / speed)
+    cfg = write_config(tmp_path, **{"profiles.vcr_margin": margin})
+    jobs = planned(tmp_path, cfg)
+    assert "objective_table" in jobs and not SIMULATIONS & set(jobs), jobs
+    smk(tmp_path, str(table.relative_to(tmp_path)), "--cores", "1", "--configfile", str(cfg))
+    t = pd.read_parquet(table).set_index("sid")
+    limit = margin * speed
+    assert (t.vcr_limit == limit).all() and np.allclose(t.vcr_reserve, t.vcr - limit, rtol=0, atol=1e-9)
+    assert (t.feasible == (before.feasible & (t.vcr >= limit))).all()
+
+
 def test_configfile_replaces_the_weight_cases_whole(test_run):
     """A config naming one weight case runs that one, not the seven it would inherit by Snakemake's merge."""
     wd, _ = test_run
@@ -500,6 +519,12 @@ def test_run_files_and_figures_not_kept_change_no_objective(test_run, tmp_path):
     wall = [c for c in ta.columns if "wall_time" in c]
     pd.testing.assert_frame_equal(ta.drop(columns=wall), tb.drop(columns=wall), check_exact=True)
 
+
+#: the rules that simulate (a re-run of post-processing alone starts none of them)
+SIMULATIONS = {
+    *("baseline_profile", "design", "profile", "track", "contact_table", "wear"),
+    *(f"{r}{v}" for r in ("track_run", "track_run_objectives", "critical_speed", "rd") for v in ("", "_nofig")),
+}
 
 #: two scenarios over the test config: the base's own operating point, and 60E1 wet
 SCENARIOS = {"dry": {"weight": 3}, "wet_60E1": {"weight": 1, "rail": {"profile": "60E1"}, "contact": {"mu": 0.2}}}

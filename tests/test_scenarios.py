@@ -106,3 +106,21 @@ def test_the_aggregate_setting(setting, b):
 def test_a_bad_aggregate_setting_is_named(setting):
     with pytest.raises(InputError, match="weights.aggregate"):
         blend(setting)
+
+
+def test_the_stability_reserve_is_the_least_over_the_scenarios():
+    """profiles.vcr_margin with scenarios: each scenario's reserve at its own speed, the least of them what the
+    optimisation holds at 0 or above; stable only when stable in every scenario."""
+    tables = {
+        "dry": _table([1.0, 2.0], [300.0, 250.0]).assign(
+            vcr_limit=220.0, vcr_reserve=[80.0, 30.0], stability_ok=[True, True]
+        ),
+        "wet": _table([3.0, 1.0], [280.0, 215.0]).assign(
+            vcr_limit=220.0, vcr_reserve=[60.0, -5.0], stability_ok=[True, False]
+        ),
+    }
+    t = scenario_table(tables, SCENARIOS, 0.0, "sid", ["wt", "vcr"]).set_index("sid")
+    assert t["vcr_reserve"].tolist() == [60.0, -5.0] and t["vcr_reserve@dry"].tolist() == [80.0, 30.0]
+    assert t["stability_ok"].tolist() == [True, False] and t["stability_ok@dry"].tolist() == [True, True]
+    alone = one_scenario(t.reset_index(), "dry", ["wt", "vcr"]).set_index("sid")
+    assert alone["vcr_reserve"].tolist() == [80.0, 30.0] and alone["stability_ok"].tolist() == [True, True]

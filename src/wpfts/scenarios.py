@@ -24,7 +24,7 @@ import math
 import re
 from dataclasses import dataclass
 
-from wpfts.config import complete, merge
+from wpfts.config import complete, keys_of, merge
 from wpfts.errors import InputError
 
 #: the keys a scenario may override, by section
@@ -90,7 +90,8 @@ def _known() -> str:
 
 def scenarios_of(cfg: dict) -> list[Scenario]:
     """The scenarios of the complete config ``cfg``, each checked (module text); [] for ``scenarios: null``."""
-    section = cfg.get("scenarios")
+    with keys_of("the configuration"):  # the schema's default: null
+        section = cfg["scenarios"]
     if section is None:
         return []
     if not isinstance(section, dict) or not section:
@@ -175,8 +176,9 @@ def scenario_table(tables: dict, scenarios: list[Scenario], b: float, key: str, 
     """One row per ``key`` (sid or pid) from each scenario's table (name → DataFrame, the same rows): every
     objective's column the blend ``b`` of its :func:`aggregate` (what the optimisation sees), beside it
     ``<objective>@<scenario>``, ``<objective>_mean``, ``<objective>_worst``, ``<objective>_worst_scenario``;
-    ``status`` ok when ok in every scenario (else the first scenario's failure, named), ``feasible`` and
-    ``safety_ok`` when so in every scenario; the other columns are the first scenario's."""
+    ``status`` ok when ok in every scenario (else the first scenario's failure, named), ``feasible``,
+    ``safety_ok`` and ``stability_ok`` when so in every scenario, ``vcr_reserve`` the least over the scenarios;
+    the other columns are the first scenario's."""
     import numpy as np
     import pandas as pd
 
@@ -190,11 +192,18 @@ def scenario_table(tables: dict, scenarios: list[Scenario], b: float, key: str, 
         out["status"] = [_status({n: idx[n].at[k, "status"] for n in names}) for k in first.index]
         for n in names:
             out[f"status@{n}"] = idx[n]["status"]
-    for flag in ("feasible", "safety_ok"):
+    for flag in ("feasible", "safety_ok", "stability_ok"):
         if flag in first.columns:
             out[flag] = np.logical_and.reduce([idx[n][flag].fillna(False).astype(bool) for n in names])
             for n in names:
                 out[f"{flag}@{n}"] = idx[n][flag].fillna(False).astype(bool)
+    # the running-stability reserve (profiles.vcr_margin): each scenario's at its own speed, the least of them
+    for col, least in (("vcr_limit", False), ("vcr_reserve", True)):
+        if col in first.columns:
+            for n in names:
+                out[f"{col}@{n}"] = idx[n][col].astype(float)
+            if least:
+                out[col] = np.minimum.reduce([idx[n][col].astype(float).to_numpy() for n in names])
     for c in [c for c in objectives if c in first.columns]:
         rows = [aggregate({n: _num(idx[n].at[k, c]) for n in names}, scenarios, get(c).sense) for k in first.index]
         out[c] = [_nan(blended(a, b)) for a in rows]

@@ -23,6 +23,8 @@ UNITS = {
     "wear_km": "km",
     "CCI_gauss": "1/mm",
     "vcr_lin": "km/h",
+    "vcr_limit": "km/h",
+    "vcr_reserve": "km/h",
     "Sh_mm": "mm",
     "Sd_mm": "mm",
     "qR_mm": "mm",
@@ -35,11 +37,29 @@ def _pid_to_sid(pid: str) -> int:
     return -1 if pid == "baseline" else int(pid[1:])
 
 
-def objective_table(profiles: pd.DataFrame, parts: dict[str, pd.DataFrame]) -> pd.DataFrame:
+def with_stability_limit(rows: pd.DataFrame, limit_kmh: float | None) -> pd.DataFrame:
+    """``rows`` (with ``vcr``) with the running-stability limit (config ``profiles.vcr_margin`` × the operating
+    speed): ``vcr_limit``, the reserve ``vcr_reserve`` = vcr − vcr_limit (km/h) and ``stability_ok`` (reserve
+    ≥ 0; False where v_cr was not computed). ``limit_kmh`` None: ``rows`` as they are."""
+    if limit_kmh is None:
+        return rows
+    if "vcr" not in rows.columns:
+        raise InputError("stability limit (profiles.vcr_margin): the rows have no critical speed vcr")
+    out = rows.copy()
+    out["vcr_limit"] = float(limit_kmh)
+    out["vcr_reserve"] = out["vcr"].astype(float) - float(limit_kmh)
+    out["stability_ok"] = (out["vcr_reserve"] >= 0.0).fillna(False).astype(bool)
+    return out
+
+
+def objective_table(
+    profiles: pd.DataFrame, parts: dict[str, pd.DataFrame], vcr_limit_kmh: float | None = None
+) -> pd.DataFrame:
     """Join the profile summary (sid, alpha1, alpha2, en15313_ok) with the per-profile objective rows
     (``parts``: name → DataFrame with a ``pid`` column). ``status`` is 'ok' when every part completed, else
     the first failure with its reason (a sample outside the limits is computed and stays 'ok': the
-    surrogate uses it); ``feasible`` = EN 15313 dimensions and EN 14363 limits met."""
+    surrogate uses it); ``feasible`` = EN 15313 dimensions and EN 14363 limits met, and with ``vcr_limit_kmh``
+    (:func:`with_stability_limit`) the critical speed at or above it."""
     need = {"sid", "alpha1", "alpha2", "en15313_ok"}
     if not need <= set(profiles.columns):
         raise InputError(f"profile summary: missing column(s) {sorted(need - set(profiles.columns))}")
@@ -67,8 +87,10 @@ def objective_table(profiles: pd.DataFrame, parts: dict[str, pd.DataFrame]) -> p
         status.append(s)
     t = t.drop(columns=[c for c in ("status", "reason") if c in t.columns])
     t.insert(3, "status", status)
+    t = with_stability_limit(t, vcr_limit_kmh)
     safety = t["safety_ok"].fillna(False).astype(bool) if "safety_ok" in t.columns else True
-    t.insert(4, "feasible", t["en15313_ok"].astype(bool) & safety)
+    stable = t["stability_ok"] if "stability_ok" in t.columns else True
+    t.insert(4, "feasible", t["en15313_ok"].astype(bool) & safety & stable)
     objs = [c for c in registry.names() if c in t.columns]
     # a profile whose run ended early has no objectives: its status says why, never beside a number
     t.loc[t["status"] != "ok", objs] = np.nan
@@ -84,7 +106,8 @@ def missing_objectives(table: pd.DataFrame) -> list[str]:
 
 def table_units(table: pd.DataFrame, extra: dict[str, str] | None = None) -> dict[str, str]:
     u = {**UNITS, **(extra or {}), **registry.units()}
-    return {c: u[c] for c in table.columns if c in u}
+    # a scenario's column (<column>@<scenario>) has its column's unit
+    return {c: u[c.split("@")[0]] for c in table.columns if c in u or c.split("@")[0] in u}
 
 
 __all__ = ["objective_table", "missing_objectives", "table_units", "OBJECTIVE_ORDER", "EXTRA_OBJECTIVES"]

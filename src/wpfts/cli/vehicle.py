@@ -96,6 +96,26 @@ def _radial_deviation(cfg, wheel) -> dict:
     return rd_row(rf)[0]
 
 
+def _stability_limit(cfg: dict, vcr) -> dict:
+    """With ``profiles.vcr_margin``, the limit, the reserve and ``stability_ok`` of ``vcr`` (None: not
+    computed), as the objective table has them (:func:`wpfts.assess.table.with_stability_limit`)."""
+    import pandas as pd
+
+    from wpfts.assess.table import with_stability_limit
+
+    m = cfg["profiles"]["vcr_margin"]
+    if m is None:
+        return {}
+    row = with_stability_limit(
+        pd.DataFrame({"vcr": [float("nan") if vcr is None else vcr]}), m * cfg["vehicle"]["speed_kmh"]
+    )
+    return {
+        "vcr_limit": float(row.vcr_limit[0]),
+        "vcr_reserve": float(row.vcr_reserve[0]),
+        "stability_ok": bool(row.stability_ok[0]),
+    }
+
+
 def _evaluation(args, progress, cfg: dict | None = None) -> dict:
     """The objectives of ``--wheel`` on ``--rail`` of one operating point (``--config``, or the complete config
     ``cfg``): the document ``wpfts evaluate`` writes, without its wall time."""
@@ -119,6 +139,7 @@ def _evaluation(args, progress, cfg: dict | None = None) -> dict:
     obj["RD"] = None if rd["RD"] != rd["RD"] else rd["RD"]
     progress(f"RD {rd['rd_status']}")
     extra.update(rd_status=rd["rd_status"], rd_reason=rd["rd_reason"], RD_wheel=rd.get("RD_wheel"))
+    extra.update(_stability_limit(cfg, obj["vcr"]))
     status = _overall_status(res.status, vrow, rd, obj)
     if status != "ok":  # a run that ended early: no objective values beside its status (the workflow's rule)
         obj = {k: None for k in obj}
@@ -161,6 +182,11 @@ def _scenario_evaluation(args, progress, cfg: dict, scenarios) -> dict:
         "units": first["units"],
         "status": "ok" if all(d["status"] == "ok" for d in per.values()) else "not ok in every scenario",
         "safe_in_every_scenario": all(d["details"].get("safety_ok") is True for d in per.values()),
+        **(
+            {"stable_in_every_scenario": all(d["details"]["stability_ok"] for d in per.values())}
+            if cfg["profiles"]["vcr_margin"] is not None
+            else {}
+        ),
     }
 
 

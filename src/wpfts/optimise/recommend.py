@@ -30,6 +30,9 @@ def usable_samples(table: pd.DataFrame) -> pd.DataFrame:
 #: constrained quantities: objective-table column -> (limit column or config limits key, lower/upper)
 EN15313 = ("Sh_mm", "Sd_mm", "qR_mm")
 EN14363 = ("Q", "H", "fde", "eta")
+#: the running-stability reserve v_cr − profiles.vcr_margin × speed, km/h (with scenarios the least over them;
+#: :func:`wpfts.assess.table.with_stability_limit`), held at or above 0 where the table has it
+STABILITY = "vcr_reserve"
 
 
 def constrained_column(table: pd.DataFrame, c: str) -> str:
@@ -45,6 +48,7 @@ def fit_surrogates(table: pd.DataFrame, bounds: dict) -> dict[str, RBFNetwork]:
     A = t[["alpha1", "alpha2"]].to_numpy(float)
     cols = [c for c in (*registry.names(paper=True), *EN15313) if c in t.columns]
     cols += [constrained_column(t, c) for c in EN14363 if c in t.columns and constrained_column(t, c) != c]
+    cols += [STABILITY] if STABILITY in t.columns else []
     # the long-term wear objectives where every sample has them (wear_depth is NaN for a loop that ended at its
     # reprofiling, wear.stop_at_reprofiling: no weight case may name it then, inputs.check_weights)
     cols += [c for c in registry.names(paper=False) if c in t.columns and np.isfinite(t[c].to_numpy(float)).all()]
@@ -77,7 +81,8 @@ def feasibility(
 ):
     """A predicate over design points: the RBF surrogates of the EN 15313 dimensions (within
     ``en15313_limits``, {name: [lo, hi]} with None for no limit) and of the EN 14363 quantities (below the
-    limit columns ``Q_limit`` …) all satisfied. Returns (predicate, description of the constraints used).
+    limit columns ``Q_limit`` …) and, where the table has it, of the running-stability reserve (:data:`STABILITY`,
+    at or above 0) all satisfied. Returns (predicate, description of the constraints used).
     ``surrogates``: networks of :func:`fit_surrogates` of the same table (else each is fitted here).
     ``held``: tighter limits that the surrogates of the dimensions are held to (:func:`recommend_profiles`)."""
     cons, text = [], []
@@ -95,6 +100,11 @@ def feasibility(
             col = constrained_column(table, c)
             cons.append((_surrogate(table, col, bounds, surrogates), None, hi))
             text.append(f"{c} < {hi:.6g}" + (" in every scenario" if col != c else ""))
+    if STABILITY in table.columns:
+        cons.append((_surrogate(table, STABILITY, bounds, surrogates), 0.0, None))
+        lim = float(table["vcr_limit"].iloc[0]) if "vcr_limit" in table.columns else float("nan")
+        each = any(c.startswith(f"{STABILITY}@") for c in table.columns)
+        text.append("vcr >= profiles.vcr_margin x speed in every scenario" if each else f"vcr >= {lim:.6g}")
 
     def ok(P):
         good = np.ones(np.atleast_2d(P).shape[0], bool)

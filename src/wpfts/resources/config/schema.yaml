@@ -198,6 +198,15 @@ properties:
     additionalProperties: false
     properties:
       rsft_figure_alpha1: {type: number, exclusiveMinimum: 0.5, exclusiveMaximum: 1.5, default: 0.95}
+      vcr_margin:
+        description: >
+          a profile is feasible only when its critical speed is at least this times the operating speed
+          (vehicle.speed_kmh; with scenarios, in every scenario at its own speed), and the recommendations are
+          held to it; e.g. 1.1 for a running-stability reserve of 10 % above the operating speed. null: no
+          such limit (the paper's feasibility: EN 15313 and EN 14363 only)
+        type: [number, "null"]
+        minimum: 1
+        default: null
       en15313_limits:
         type: object
         default: {}
