@@ -1,8 +1,8 @@
 """How the aggregation over scenarios shapes the surrogate (issue 46; README "Operating scenarios"): on a finished
 scenario run's objective table, each weight case's leave-one-out error (absolute, and relative to the range of
 o over the samples, which differs between the variants) and recommendations: the method's objective o in each
-scenario, then its weighted mean (``weights.scenario_objective: per_scenario``, the default); o of each
-objective's weighted mean (``of_aggregates``); o of every scenario's objective min–max normalised before the
+scenario, then its weighted mean (``weights.scenario_objective: per_scenario``); o of each objective's
+weighted mean (``of_aggregates``, the default); o of every scenario's objective min–max normalised before the
 weighted mean; and ``of_aggregates`` on the samples feasible in every scenario only. Nothing is
 simulated; the recommendations of the variants are not the workflow's (evaluate them with `wpfts profile` and
 `wpfts evaluate --config config/robust.yaml`).

@@ -544,7 +544,8 @@ def test_scenarios_run_each_profile_in_each_and_aggregate(test_run, tmp_path):
     shutil.copytree(wd, tmp_path, symlinks=True, dirs_exist_ok=True)
     table = "results/test/objectives/table.parquet"
     one_case = {"weights.cases": {"all_equal": changed_config({})["weights"]["cases"]["all_equal"]}}
-    cfg = write_config(tmp_path, scenarios=SCENARIOS, **one_case, **{"wear.profiles": "none"})
+    per_scenario = {"wear.profiles": "none", "weights.scenario_objective": "per_scenario"}
+    cfg = write_config(tmp_path, scenarios=SCENARIOS, **one_case, **per_scenario)
     assert planned(tmp_path, cfg, table) == {**{r: 11 for r in SCENARIO_JOBS}, "objective_table": 1}
     smk(tmp_path, "--cores", "2", "--configfile", str(cfg))
     res = tmp_path / "results" / "test"
@@ -598,13 +599,8 @@ def test_scenarios_run_each_profile_in_each_and_aggregate(test_run, tmp_path):
     assert jobs.get("objective_table") == 1 and not any(
         r.endswith("_scenario") or r.startswith(("track", "rd", "critical")) for r in jobs
     ), jobs
-    # the objective over the scenarios re-runs the robust optimisation alone
-    other = write_config(
-        tmp_path,
-        scenarios=SCENARIOS,
-        **one_case,
-        **{"wear.profiles": "none", "weights.scenario_objective": "of_aggregates"},
-    )
+    # the objective over the scenarios (here back to the default) re-runs the robust optimisation alone
+    other = write_config(tmp_path, scenarios=SCENARIOS, **one_case, **{"wear.profiles": "none"})
     jobs = planned(tmp_path, other)
     assert jobs.get("recommend") == 1 and not {"objective_table", "recommend_reference"} & set(jobs), jobs
     assert not any(r.endswith("_scenario") or r.startswith(("track", "rd", "critical")) for r in jobs), jobs

@@ -294,12 +294,12 @@ properties:
         default: mean
       scenario_objective:
         description: >
-          with scenarios, the objective o the surrogate and PSO minimise: per_scenario = the method's o
-          (Eq. 18: adaptive weights and min-max normalisation over the samples) in each scenario, then
-          aggregated by weights.aggregate; of_aggregates = the method's o of each objective's aggregate
-          (docs/model.md "Operating scenarios")
-        enum: [per_scenario, of_aggregates]
-        default: per_scenario
+          with scenarios, the objective o the surrogate and PSO minimise: of_aggregates = the method's o
+          (Eq. 18: adaptive weights and min-max normalisation over the samples) of each objective's aggregate
+          (weights.aggregate); per_scenario = the method's o in each scenario on its own values, then
+          aggregated (docs/model.md "Operating scenarios")
+        enum: [of_aggregates, per_scenario]
+        default: of_aggregates
   report:
     type: object
     default: {}
