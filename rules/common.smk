@@ -13,6 +13,7 @@ from wpfts.config import complete as complete_config
 from wpfts.config import replace_whole as replace_whole_config
 from wpfts.errors import InputError
 from wpfts.geometry.layout import track_params
+from wpfts.objectives import stability_limit_kmh
 from wpfts.inputs import check_run, check_samples
 from wpfts.resume import remove_stale_parts
 from wpfts.scenarios import same_jobs, scenario_config, scenarios_of
@@ -232,13 +233,12 @@ SCENARIO_PARAMS = (
 
 # the running-stability limit (profiles.vcr_margin x each scenario's speed, km/h; "" the base) the objective
 # table and the verification hold v_cr to; none (and no param) when the margin is null
-VCR_MARGIN = config["profiles"]["vcr_margin"]
 STABILITY_PARAMS = (
     {}
-    if VCR_MARGIN is None
+    if stability_limit_kmh(config) is None
     else {
         "vcr_limits": {
-            name: VCR_MARGIN * c["vehicle"]["speed_kmh"]
+            name: stability_limit_kmh(c)
             for name, c in (SCENARIO_CFG.items() if SCENARIOS else [("", config)])
         }
     }

@@ -108,3 +108,11 @@ def report_scale() -> dict[str, tuple[float, str]]:
 
 #: ``w`` in a weight case: the total wear wt + wf in place of both (Eqs. 25–26)
 TOTAL_WEAR = "w"
+
+
+def stability_limit_kmh(cfg: dict) -> float | None:
+    """The running-stability limit on ``vcr`` of the complete config ``cfg``: ``profiles.vcr_margin`` × its
+    ``vehicle.speed_kmh``, km/h; None when the margin is null (:func:`wpfts.assess.table.with_stability_limit`
+    applies it)."""
+    m = cfg["profiles"]["vcr_margin"]
+    return None if m is None else m * cfg["vehicle"]["speed_kmh"]

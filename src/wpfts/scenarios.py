@@ -198,12 +198,11 @@ def scenario_table(tables: dict, scenarios: list[Scenario], b: float, key: str, 
             for n in names:
                 out[f"{flag}@{n}"] = idx[n][flag].fillna(False).astype(bool)
     # the running-stability reserve (profiles.vcr_margin): each scenario's at its own speed, the least of them
-    for col, least in (("vcr_limit", False), ("vcr_reserve", True)):
-        if col in first.columns:
-            for n in names:
-                out[f"{col}@{n}"] = idx[n][col].astype(float)
-            if least:
-                out[col] = np.minimum.reduce([idx[n][col].astype(float).to_numpy() for n in names])
+    if "vcr_reserve" in first.columns:
+        for n in names:
+            out[f"vcr_limit@{n}"] = idx[n]["vcr_limit"].astype(float)
+            out[f"vcr_reserve@{n}"] = idx[n]["vcr_reserve"].astype(float)
+        out["vcr_reserve"] = np.minimum.reduce([idx[n]["vcr_reserve"].astype(float).to_numpy() for n in names])
     for c in [c for c in objectives if c in first.columns]:
         rows = [aggregate({n: _num(idx[n].at[k, c]) for n in names}, scenarios, get(c).sense) for k in first.index]
         out[c] = [_nan(blended(a, b)) for a in rows]

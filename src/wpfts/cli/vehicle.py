@@ -102,13 +102,12 @@ def _stability_limit(cfg: dict, vcr) -> dict:
     import pandas as pd
 
     from wpfts.assess.table import with_stability_limit
+    from wpfts.objectives import stability_limit_kmh
 
-    m = cfg["profiles"]["vcr_margin"]
-    if m is None:
+    limit = stability_limit_kmh(cfg)
+    if limit is None:
         return {}
-    row = with_stability_limit(
-        pd.DataFrame({"vcr": [float("nan") if vcr is None else vcr]}), m * cfg["vehicle"]["speed_kmh"]
-    )
+    row = with_stability_limit(pd.DataFrame({"vcr": [float("nan") if vcr is None else vcr]}), limit)
     return {
         "vcr_limit": float(row.vcr_limit[0]),
         "vcr_reserve": float(row.vcr_reserve[0]),

@@ -102,9 +102,10 @@ def feasibility(
             text.append(f"{c} < {hi:.6g}" + (" in every scenario" if col != c else ""))
     if STABILITY in table.columns:
         cons.append((_surrogate(table, STABILITY, bounds, surrogates), 0.0, None))
-        lim = float(table["vcr_limit"].iloc[0]) if "vcr_limit" in table.columns else float("nan")
-        each = any(c.startswith(f"{STABILITY}@") for c in table.columns)
-        text.append("vcr >= profiles.vcr_margin x speed in every scenario" if each else f"vcr >= {lim:.6g}")
+        if any(c.startswith(f"{STABILITY}@") for c in table.columns):
+            text.append("vcr >= profiles.vcr_margin x speed in every scenario")
+        else:
+            text.append(f"vcr >= {float(table['vcr_limit'].iloc[0]):.6g}")
 
     def ok(P):
         good = np.ones(np.atleast_2d(P).shape[0], bool)

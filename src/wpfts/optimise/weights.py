@@ -155,8 +155,8 @@ def scenario_objective(table: pd.DataFrame, case: dict, scenarios, b: float) -> 
     """o over operating scenarios (``weights.scenario_objective: per_scenario``): Eq. (18) in each scenario on
     its own columns, with its own adaptive weights and min–max normalisation over the samples, then
     (1 − b) × the weighted mean + b × the largest over the scenarios (``scenarios``: (name, weight) pairs;
-    ``b`` the share of the worst case, ``weights.aggregate``). A scenario whose range of an objective is wide
-    (a worn rail's flange wear) then counts as much as the others, not by its physical spread.
+    ``b`` the share of the worst case, ``weights.aggregate``). Each scenario's objective is normalised over
+    its own samples and weighted by its own sensitivity (range over mean), not by its physical values.
     Returns (o, details: the objectives, the scenario-weighted mean adaptive weights, the manual weights,
     and each scenario's adaptive weights)."""
     if not scenarios:
