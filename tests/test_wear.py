@@ -372,6 +372,64 @@ def test_step_control_makes_the_loop_independent_of_the_threshold(short_track):
     assert d1 == pytest.approx(ref, rel=0.03) and d2 == pytest.approx(ref, rel=0.03)
 
 
+def test_implicit_step_solves_its_equation_on_a_self_relieving_band():
+    """The implicit step's equation d = Δs · r(d) point by point (wpfts.wear.implicit.PointRoots) on a band whose
+    rate falls with its own depth, r(d) = r0 exp(−d/δ) (a worn band relieving itself; δ a tenth of the explicit
+    step's depth, where the explicit step over-wears the band 5.7 times): within six iterations its root (by
+    bisection) to 1e-3 of the explicit step's depth; a point whose rate rises with its depth (the load a relieved
+    neighbour sheds, here linearly) to its root as well; a point worn evenly keeps the explicit step exactly."""
+    from wpfts.wear.implicit import PointRoots
+
+    r0, dkm = np.array([1e-7, 2e-8, 5e-8]), 1000.0  # m/km: a band, a neighbour, a point worn evenly
+    delta = 0.1 * r0[0] * dkm
+
+    def rate(d):
+        return np.array([r0[0] * np.exp(-d[0] / delta), r0[1] * (1 + 0.5 * d[1] / (dkm * r0[1])), r0[2]])
+
+    roots, x = PointRoots(-dkm * r0), dkm * r0
+    for _ in range(6):
+        x = roots.next(x, x - dkm * rate(x))
+    lo, hi = 0.0, dkm * r0[0]
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if mid - dkm * r0[0] * np.exp(-mid / delta) < 0 else (lo, mid)
+    assert abs(x[0] - lo) < 1e-3 * dkm * r0[0]
+    assert dkm * r0[0] / lo > 5  # the explicit step over-wears the band
+    assert x[1] == pytest.approx(2.0 * dkm * r0[1], rel=1e-3)  # x = Δs r0 (1 + x / (2 Δs r0))
+    assert x[2] == dkm * r0[2]
+
+
+def test_implicit_step_control_gives_the_controlled_loops_depth_from_below(short_track):
+    """The implicit step under the same local error control (wear.step_scheme: implicit, step_tolerance_mm
+    0.005 mm) on the test track to 6000 km: thresholds 0.1 and 0.05 mm within 1.5 % in the largest depth
+    (measured: the same 0.1685 mm, the tolerance decides every step), below the explicit controlled loop and
+    within 8 % of it (0.1774 mm: 5.0 %; at 0.0025 mm 0.1746 against 0.1757 mm, 0.6 %: the two first-order
+    schemes close in on one depth from either side). Every step's equation is solved to
+    wear.implicit.tolerance_mm unless it was shortened MAX_REJECTIONS times."""
+    from wpfts.wear.evolution import MAX_REJECTIONS
+
+    cfg, simulate = short_track
+    wheel = wheel_profile("S1002", 1e-4)
+
+    def loop(thr, scheme):
+        s = WearSettings(
+            total_km=6000.0, threshold_mm=thr, save_km=(6000.0,), step_tolerance_mm=0.005, step_scheme=scheme
+        )
+        h = wear_evolution(wheel, simulate, _measure, s, r0=0.46, mu=0.3, log=lambda m: None)
+        assert h.status == "ok" and h.rows[-1]["km"] == pytest.approx(6000.0)
+        steps = [r for r in h.rows if "step_km" in r]
+        if scheme == "implicit":
+            assert all(
+                r["step_residual_mm"] <= s.implicit_tolerance_mm or r["step_rejected"] == MAX_REJECTIONS for r in steps
+            )
+        return h.depth.max()
+
+    d1, d2, explicit = loop(0.1, "implicit"), loop(0.05, "implicit"), loop(0.1, "explicit")
+    assert d2 == pytest.approx(d1, rel=0.015)
+    assert d1 < explicit and d2 < explicit
+    assert d1 == pytest.approx(explicit, rel=0.08) and d2 == pytest.approx(explicit, rel=0.08)
+
+
 def _rate_of_one_run(cfg, irr, profile, vehicle):
     """The loop's smoothed wear rate (mm per 10 000 km across the profile) of one run of ``profile``."""
     res = prepare_track_run(profile, track_params(cfg), cfg["track"], irr, cfg["contact"], vehicle).run()
@@ -629,17 +687,20 @@ def _same_rows(a, b):
     )
 
 
-@pytest.mark.parametrize("tol", [None, 0.004])
-def test_a_stopped_loop_goes_on_from_its_checkpoint_bit_for_bit(short_track, tmp_path, tol):
+@pytest.mark.parametrize(
+    "step", [{}, {"step_tolerance_mm": 0.004}, {"step_scheme": "implicit", "step_tolerance_mm": 0.004}]
+)
+def test_a_stopped_loop_goes_on_from_its_checkpoint_bit_for_bit(short_track, tmp_path, step):
     """A loop killed after its first step, resumed from the checkpoint, then taken from 1500 km on to
     3000 km, ends exactly where one loop over 3000 km does: rows, depth, worn and saved profiles; with the
-    paper's step rule and with the step error control (whose proposal reads the previous step's row)."""
+    paper's step rule, with the step error control and with the implicit step (whose proposals read the
+    previous step's row)."""
     from wpfts.wear.checkpoint import fingerprint, load_checkpoint, save_checkpoint
 
     cfg, simulate = short_track
     wheel = wheel_profile("S1002", 1e-4)
-    full = WearSettings(total_km=3000.0, threshold_mm=0.03, save_km=(1500.0, 3000.0), step_tolerance_mm=tol)
-    half = WearSettings(total_km=1500.0, threshold_mm=0.03, save_km=(1500.0,), step_tolerance_mm=tol)
+    full = WearSettings(total_km=3000.0, threshold_mm=0.03, save_km=(1500.0, 3000.0), **step)
+    half = WearSettings(total_km=1500.0, threshold_mm=0.03, save_km=(1500.0,), **step)
     key = fingerprint(wheel, full, track=cfg["track"])
     assert key == fingerprint(wheel, half, track=cfg["track"])  # the mileage is not part of it
     path = tmp_path / "checkpoint.npz"
@@ -674,7 +735,7 @@ def test_a_stopped_loop_goes_on_from_its_checkpoint_bit_for_bit(short_track, tmp
     assert sorted(h.saved) == sorted(ref.saved) == [1500, 3000]
     assert all(np.array_equal(h.saved[k].z, ref.saved[k].z) for k in ref.saved)
     # what cannot go on: another wheel or configuration, other stops before the checkpoint, a shorter mileage
-    other = WearSettings(total_km=3000.0, threshold_mm=0.03, save_km=(1000.0, 3000.0), step_tolerance_mm=tol)
+    other = WearSettings(total_km=3000.0, threshold_mm=0.03, save_km=(1000.0, 3000.0), **step)
     for k, s, said in (
         (fingerprint(wheel, full, track=None), full, "another wheel, configuration"),
         (key, other, "stopped its steps at [1500.0, 3000.0] km, this loop would at [1000.0, 3000.0] km"),

@@ -34,9 +34,11 @@ from wpfts.profiles.en13715 import TREAD_FLANGE_BOUNDARY_M
 from wpfts.profiles.profile import Profile
 from wpfts.stopping import signal_name
 from wpfts.wear.archard import RunWear, WearLaw, run_wear
+from wpfts.wear.implicit import PointRoots
 from wpfts.wear.update import arc_length, smooth_wear, worn_profile
 
 WHEEL_CHOICES = ("all", "leading")
+STEP_SCHEMES = ("explicit", "implicit")
 #: columns of the evolution table and their units
 UNITS = {
     "km": "km",
@@ -63,6 +65,8 @@ UNITS = {
     "step_km": "km",
     "step_rejected": "1",
     "step_error_mm": "mm",
+    "step_iterations": "1",
+    "step_residual_mm": "mm",
     "max_rate_mm_per_10000km": "mm/10000km",
     "tread_rate_mm_per_10000km": "mm/10000km",
     "flange_rate_mm_per_10000km": "mm/10000km",
@@ -88,6 +92,12 @@ class WearSettings:
     step_tolerance_mm: float | None = None
     #: the longest step, km (None: no bound)
     max_step_km: float | None = None
+    #: ``explicit`` (the paper's: a state's own rate over its step) or ``implicit`` (the step's end's rate,
+    #: the step's equation solved to ``implicit_tolerance_mm`` within ``implicit_iterations`` runs)
+    #: (``step_tolerance_mm`` holds either scheme's local error)
+    step_scheme: str = "explicit"
+    implicit_tolerance_mm: float = 0.005
+    implicit_iterations: int = 4
     law: WearLaw = field(default_factory=WearLaw)
 
     def __post_init__(self):
@@ -105,6 +115,10 @@ class WearSettings:
             v = getattr(self, key)
             if v is not None and not (np.isfinite(v) and v > 0):
                 raise InputError(f"wear.{key} = {v!r}: must be > 0 (or null)")
+        if self.step_scheme not in STEP_SCHEMES:
+            raise InputError(f"wear.step_scheme = {self.step_scheme!r}: one of {', '.join(STEP_SCHEMES)}")
+        if not (self.implicit_tolerance_mm > 0 and self.implicit_iterations >= 1):
+            raise InputError("wear.implicit: tolerance_mm must be > 0 and max_iterations >= 1")
 
     @classmethod
     def from_config(cls, w: dict, contact: dict) -> "WearSettings":
@@ -133,6 +147,9 @@ class WearSettings:
                 "max_steps": int(w["max_steps"]),
                 "step_tolerance_mm": _optional(w["step_tolerance_mm"]),
                 "max_step_km": _optional(w["max_step_km"]),
+                "step_scheme": w["step_scheme"],
+                "implicit_tolerance_mm": float(w["implicit"]["tolerance_mm"]),
+                "implicit_iterations": int(w["implicit"]["max_iterations"]),
             }
         with keys_of("contact"):
             grid = contact["fastsim_grid"]
@@ -276,8 +293,9 @@ def _step_error_mm(a: np.ndarray, b: np.ndarray, dkm: float) -> float:
 def _first_step_km(rate: np.ndarray, km: float, targets, settings, rows) -> float:
     """The step a state proposes: its largest depth reaches the threshold, capped at the next mileage to be saved
     (or the total) and at ``settings.max_step_km``; with a tolerance, also at the previous step grown or shrunk
-    by its own error (local error ∝ step², so the factor 0.9 √(tol/err), at most 5; read from the previous
-    state's row, so that a resumed loop proposes the same)."""
+    by its own error (local error ∝ step², so the factor 0.9 √(tol/err), at most 5); with the implicit scheme,
+    at the previous step grown by how easily its equation was solved (:func:`_implicit_growth`). Both read from
+    the previous state's row, so that a resumed loop proposes the same."""
     nxt = next(t for t in targets if t > km + 1e-9)
     dkm = min(settings.threshold_mm * 1e-3 / rate.max(), nxt - km)
     if settings.max_step_km is not None:
@@ -287,15 +305,31 @@ def _first_step_km(rate: np.ndarray, km: float, targets, settings, rows) -> floa
     if settings.step_tolerance_mm is not None and np.isfinite(err):
         grow = 5.0 if err <= 0 else min(5.0, 0.9 * np.sqrt(settings.step_tolerance_mm / err))
         dkm = min(dkm, prev["step_km"] * grow)
+    if settings.step_scheme == "implicit" and "step_km" in prev:
+        dkm = min(dkm, prev["step_km"] * _implicit_growth(prev, settings))
     return dkm
+
+
+def _implicit_growth(prev: dict, settings: WearSettings) -> float:
+    """How much longer than the previous step the next implicit one may be: twice when its equation was solved
+    within half the iterations allowed, as long when it needed them all or was shortened, else a quarter more."""
+    if prev.get("step_rejected", 0) > 0 or prev.get("step_iterations", 0) >= settings.implicit_iterations:
+        return 1.0
+    return 2.0 if 2 * prev.get("step_iterations", 0) <= settings.implicit_iterations else 1.25
 
 
 def _worn(profile, sigma, rate, dkm, wheel, km) -> tuple[Profile, np.ndarray]:
     n = min(rate.size, sigma.size)
     inc = np.zeros_like(sigma)
     inc[:n] = rate[:n] * dkm
-    name = f"{wheel.name}_{km + dkm:.0f}km"
-    return worn_profile(profile, sigma, inc, name, f"{wheel.name} worn over {km + dkm:.0f} km (wpfts wear)"), inc
+    return _worn_by(profile, sigma, inc, wheel, km + dkm), inc
+
+
+def _worn_by(profile, sigma, inc, wheel, km) -> Profile:
+    """``profile`` worn by the depth ``inc`` (m on the arc-length grid ``sigma``), named for the mileage ``km``."""
+    return worn_profile(
+        profile, sigma, inc, f"{wheel.name}_{km:.0f}km", f"{wheel.name} worn over {km:.0f} km (wpfts wear)"
+    )
 
 
 def wear_evolution(
@@ -362,16 +396,23 @@ def wear_evolution(
         if why:
             break
         dkm = _first_step_km(cur.rate, km, targets, settings, hist.rows)
-        nxt, inc, dkm, trials, err = _take_step(cur, sigma, dkm, wheel, km, simulate, settings, mu, r0, stopped)
-        if nxt is None:  # the profile update failed, or a stop was asked for during the trials
-            if inc is not None:
-                hist.status, hist.reason = "profile update failed", f"at {km:.0f} km: {inc}"
+        st = _take_step(cur, sigma, dkm, wheel, km, simulate, settings, mu, r0, stopped)
+        if st.next is None:  # the profile update failed, or a stop was asked for during the trials
+            if st.failure is not None:
+                hist.status, hist.reason = "profile update failed", f"at {km:.0f} km: {st.failure}"
             break
+        nxt, inc, dkm, trials = st.next, st.inc, st.km, st.rejected
         profile = nxt.profile
         depth = depth + inc
         km += dkm
         step += 1
-        hist.rows[-1].update(step_km=dkm, step_rejected=trials, step_error_mm=err)
+        hist.rows[-1].update(
+            step_km=dkm,
+            step_rejected=trials,
+            step_error_mm=st.error_mm,
+            step_iterations=st.runs,
+            step_residual_mm=st.residual_mm,
+        )
         hist.rows[-1]["wall_time_s"] = time.perf_counter() - ts
         ts = time.perf_counter()
         cur = nxt if nxt.res is not None else None
@@ -380,7 +421,8 @@ def wear_evolution(
         hist.final, hist.sigma, hist.depth, hist.km, hist.step = profile, sigma, depth, km, step
         hist.wall_time = before + time.perf_counter() - t0
         log(
-            f"wear step {step}: {km:.0f} km (+{dkm:.0f} km{f', {trials} rejected' if trials else ''}), "
+            f"wear step {step}: {km:.0f} km (+{dkm:.0f} km{f', {trials} rejected' if trials else ''}"
+            f"{f', {st.runs} runs' if settings.step_scheme == 'implicit' else ''}), "
             f"max depth {depth.max() * 1e3:.3f} mm, {hist.rows[-1]['wall_time_s']:.1f} s"
         )
         if on_step is not None:
@@ -411,29 +453,102 @@ def _why_stop(hist, stop, km, step, rate, settings) -> bool:
     return True
 
 
-def _take_step(cur, sigma, dkm, wheel, km, simulate, settings, mu, r0, stopped):
-    """The step from state ``cur``: (next state, depth increment, step km, rejected trials, local error mm). The
-    next state is evaluated (its run done) when a tolerance is set, else only worn (``res`` None). On a failed
-    profile update (None, the error, …); on a stop during the trials (None, None, …)."""
+@dataclass
+class _Step:
+    """One step taken from a state: the next state (evaluated, or only worn: ``res`` None), the depth increment
+    (m on the loop's arc-length grid), its mileage, the trials rejected before it, its error (mm: the explicit
+    step's local error, the implicit step's residual; NaN under the paper's rule) and the runs its last trial
+    took. ``next`` None: the update failed (``failure`` the error) or a stop was asked for during the trials."""
+
+    next: _Evaluated | None
+    inc: np.ndarray | None
+    km: float
+    rejected: int = 0
+    error_mm: float = np.nan
+    runs: int = 0
+    failure: Exception | None = None
+    #: the implicit step's residual |d − Δs · r(end)|, mm (NaN for an explicit step)
+    residual_mm: float = np.nan
+
+
+def _take_step(cur, sigma, dkm, wheel, km, simulate, settings, mu, r0, stopped) -> _Step:
+    """The step from state ``cur`` (:class:`_Step`): the paper's rule, its explicit step under error control
+    (``settings.step_tolerance_mm``), or the implicit step (``settings.step_scheme``)."""
+    if settings.step_scheme == "implicit":
+        return _take_implicit_step(cur, sigma, dkm, wheel, km, simulate, settings, mu, r0, stopped)
     tol = settings.step_tolerance_mm
     trials = 0
     while True:
         try:
             prof, inc = _worn(cur.profile, sigma, cur.rate, dkm, wheel, km)
         except InputError as e:
-            return None, e, dkm, trials, np.nan
+            return _Step(None, None, dkm, trials, failure=e)
         if tol is None:
-            return _Evaluated(prof, None, None), inc, dkm, trials, np.nan
+            return _Step(_Evaluated(prof, None, None), inc, dkm, trials)
         if stopped():
-            return None, None, dkm, trials, np.nan
+            return _Step(None, None, dkm, trials)
         nxt = _evaluate(prof, simulate, settings, mu, r0)
         if nxt.run is None:  # the next state's run failed: the loop ends there, on its row
-            return nxt, inc, dkm, trials, np.nan
+            return _Step(nxt, inc, dkm, trials, runs=1)
         err = _step_error_mm(cur.rate, nxt.rate, dkm)
-        if err <= tol or trials >= MAX_REJECTIONS:
-            return nxt, inc, dkm, trials, err
+        shorter = _shorter(err, tol)
+        if shorter is None or trials >= MAX_REJECTIONS:
+            return _Step(nxt, inc, dkm, trials, err, runs=1)
         trials += 1
-        dkm *= max(0.2, 0.9 * np.sqrt(tol / err))
+        dkm *= shorter
+
+
+def _on_grid(rate: np.ndarray, n: int) -> np.ndarray:
+    out = np.zeros(n)
+    m = min(n, rate.size)
+    out[:m] = rate[:m]
+    return out
+
+
+def _take_implicit_step(cur, sigma, dkm, wheel, km, simulate, settings, mu, r0, stopped) -> _Step:
+    """The implicit (backward Euler) step: the increment d that the rate at the step's end wears over the step,
+    d = Δs · r(profile + d), solved point by point (:class:`wpfts.wear.implicit.PointRoots`) from the explicit
+    step's d = Δs · r (each iterate one run) until the largest residual |d − Δs · r| is within
+    ``settings.implicit_tolerance_mm``. Not solved within ``settings.implicit_iterations`` runs, or (with
+    ``settings.step_tolerance_mm``) solved with a local error above it (:func:`_step_error_mm`, the rates at the
+    step's start and end), the step is shortened and solved again (at most :data:`MAX_REJECTIONS` times; then
+    the last iterate is taken, flagged by its residual or error). The last iterate's run is the next state's."""
+    n, tol = sigma.size, settings.implicit_tolerance_mm * 1e-3
+    r_start = _on_grid(cur.rate, n)
+    trials = 0
+    while True:
+        roots, x = PointRoots(-dkm * r_start), dkm * r_start
+        for it in range(1, settings.implicit_iterations + 1):
+            try:
+                prof = _worn_by(cur.profile, sigma, x, wheel, km + dkm)
+            except InputError as e:
+                return _Step(None, None, dkm, trials, failure=e)
+            if stopped():
+                return _Step(None, None, dkm, trials)
+            nxt = _evaluate(prof, simulate, settings, mu, r0)
+            if nxt.run is None:
+                return _Step(nxt, x, dkm, trials, runs=it)
+            r = _on_grid(nxt.rate, n)
+            resid = x - dkm * r
+            res = float(np.abs(resid).max())
+            if res <= tol:
+                break
+            if it < settings.implicit_iterations:
+                x = roots.next(x, resid)
+        err = _step_error_mm(r_start, r, dkm) if settings.step_tolerance_mm is not None else np.nan
+        shorter = 0.5 if res > tol else _shorter(err, settings.step_tolerance_mm)
+        if shorter is None or trials >= MAX_REJECTIONS:
+            return _Step(nxt, x, dkm, trials, err, runs=it, residual_mm=res * 1e3)
+        trials += 1
+        dkm *= shorter
+
+
+def _shorter(err: float, tol: float | None) -> float | None:
+    """The factor a step with local error ``err`` (mm) above the tolerance ``tol`` is shortened by, or None
+    when it keeps to it (or no tolerance is set)."""
+    if tol is None or err <= tol:
+        return None
+    return max(0.2, 0.9 * np.sqrt(tol / err))
 
 
 def crossing_km(km, values, lo=None, hi=None):

@@ -145,6 +145,8 @@ wear:                         # long-term wheel wear (paper Fig. 14): config/REA
   threshold_mm: 0.1           # largest depth of one update step
   step_tolerance_mm: null     # step error control, mm (null: the paper's rule; 0.01-0.02: see docs/model.md §18)
   max_step_km: null           # the longest step, km (null: none)
+  step_scheme: explicit       # explicit (the paper's: a state's rate over its step) | implicit (the step's end's rate: docs/model.md §18)
+  implicit: {tolerance_mm: 0.005, max_iterations: 4}   # the implicit step's equation solved to this residual, mm, in at most this many runs
   wheels: all                 # all (the eight wheels averaged) | leading (the first wheelset)
   smoothing: {moving_mm: 1.0, lowess_mm: 3.0}
   save_km: [50000.0, 100000.0, 150000.0]   # worn profiles written at these mileages

@@ -357,6 +357,14 @@ properties:
       max_steps: {type: integer, minimum: 1, default: 300}
       step_tolerance_mm: {type: [number, "null"], exclusiveMinimum: 0, default: null}
       max_step_km: {type: [number, "null"], exclusiveMinimum: 0, default: null}
+      step_scheme: {enum: [explicit, implicit], default: explicit}
+      implicit:
+        type: object
+        default: {}
+        additionalProperties: false
+        properties:
+          tolerance_mm: {type: number, exclusiveMinimum: 0, default: 0.005}
+          max_iterations: {type: integer, minimum: 1, default: 4}
   scenarios:
     type: [object, "null"]
     default: null
