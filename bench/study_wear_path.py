@@ -1,6 +1,7 @@
 """Compare wear loops of one wheel run with other step settings (docs/model.md §18, "The step"): the largest
-depth and the worn area at the given mileages (linear between states), and the states and rejected trial steps
-each loop took to get there. Reads a finished loop's ``evolution.parquet`` or a running one's ``checkpoint.npz``.
+depth and the worn area at the given mileages (linear between states), the states and rejected trial steps each
+loop took to get there, and the track runs they cost. Reads a finished loop's ``evolution.parquet`` or a running
+one's ``checkpoint.npz``.
 
     .venv/bin/python bench/study_wear_path.py DIR [DIR …] --at 10000 25000 50000 150000
 """
@@ -28,12 +29,28 @@ def at(rows: list[dict], km: float, key: str) -> float:
     return float(np.interp(km, x, [r[key] for r in rows])) if x[-1] >= km - 1e-6 else np.nan
 
 
+def runs(rows: list[dict]) -> int:
+    """The track runs these states cost: each state's own, and its step's trials beyond the one that became the
+    next state (``step_runs`` where the loop records it; else one trial per rejection under the explicit control)."""
+    extra = 0
+    for r in rows:
+        if "step_km" not in r:
+            continue
+        n, it = r.get("step_runs"), r.get("step_iterations")
+        rej = int(r.get("step_rejected", 0) or 0)
+        if n is not None and np.isfinite(n) and n > 0:
+            extra += int(n) - 1
+        else:  # a loop that did not record it: its last trial's runs and one a rejection (a lower bound)
+            extra += (int(it) - 1 if it is not None and np.isfinite(it) and it > 0 else 0) + rej
+    return len(rows) + extra
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("dirs", nargs="+", type=Path)
     ap.add_argument("--at", nargs="+", type=float, default=[10000.0, 50000.0, 100000.0, 150000.0])
     args = ap.parse_args(argv)
-    print("loop | " + " | ".join(f"{k:.0f} km: depth mm / area mm² (states + rejected)" for k in args.at))
+    print("loop | " + " | ".join(f"{k:.0f} km: depth mm / area mm² (states + rejected; runs)" for k in args.at))
     for d in args.dirs:
         rows = rows_of(d)
         cells = []
@@ -41,7 +58,7 @@ def main(argv=None) -> int:
             upto = [r for r in rows if r["km"] <= k + 1e-6]
             rej = int(np.nansum([r.get("step_rejected", 0) or 0 for r in upto]))
             depth, area = at(rows, k, "max_depth_mm"), at(rows, k, "worn_area_mm2")
-            cells.append("-" if np.isnan(depth) else f"{depth:.3f} / {area:.1f} ({len(upto)} + {rej})")
+            cells.append("-" if np.isnan(depth) else f"{depth:.3f} / {area:.1f} ({len(upto)} + {rej}; {runs(upto)})")
         print(f"{d.name} | " + " | ".join(cells) + f" | reached {rows[-1]['km']:.0f} km")
     return 0
 

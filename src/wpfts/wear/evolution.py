@@ -67,6 +67,7 @@ UNITS = {
     "step_error_mm": "mm",
     "step_iterations": "1",
     "step_residual_mm": "mm",
+    "step_runs": "1",
     "max_rate_mm_per_10000km": "mm/10000km",
     "tread_rate_mm_per_10000km": "mm/10000km",
     "flange_rate_mm_per_10000km": "mm/10000km",
@@ -411,6 +412,7 @@ def wear_evolution(
             step_rejected=trials,
             step_error_mm=st.error_mm,
             step_iterations=st.runs,
+            step_runs=st.total_runs,
             step_residual_mm=st.residual_mm,
         )
         hist.rows[-1]["wall_time_s"] = time.perf_counter() - ts
@@ -469,6 +471,8 @@ class _Step:
     failure: Exception | None = None
     #: the implicit step's residual |d − Δs · r(end)|, mm (NaN for an explicit step)
     residual_mm: float = np.nan
+    #: the runs of every trial, rejected ones included (the step's cost)
+    total_runs: int = 0
 
 
 def _take_step(cur, sigma, dkm, wheel, km, simulate, settings, mu, r0, stopped) -> _Step:
@@ -489,11 +493,11 @@ def _take_step(cur, sigma, dkm, wheel, km, simulate, settings, mu, r0, stopped) 
             return _Step(None, None, dkm, trials)
         nxt = _evaluate(prof, simulate, settings, mu, r0)
         if nxt.run is None:  # the next state's run failed: the loop ends there, on its row
-            return _Step(nxt, inc, dkm, trials, runs=1)
+            return _Step(nxt, inc, dkm, trials, runs=1, total_runs=trials + 1)
         err = _step_error_mm(cur.rate, nxt.rate, dkm)
         shorter = _shorter(err, tol)
         if shorter is None or trials >= MAX_REJECTIONS:
-            return _Step(nxt, inc, dkm, trials, err, runs=1)
+            return _Step(nxt, inc, dkm, trials, err, runs=1, total_runs=trials + 1)
         trials += 1
         dkm *= shorter
 
@@ -515,7 +519,7 @@ def _take_implicit_step(cur, sigma, dkm, wheel, km, simulate, settings, mu, r0, 
     the last iterate is taken, flagged by its residual or error). The last iterate's run is the next state's."""
     n, tol = sigma.size, settings.implicit_tolerance_mm * 1e-3
     r_start = _on_grid(cur.rate, n)
-    trials = 0
+    trials = done = 0
     while True:
         roots, x = PointRoots(-dkm * r_start), dkm * r_start
         for it in range(1, settings.implicit_iterations + 1):
@@ -527,7 +531,7 @@ def _take_implicit_step(cur, sigma, dkm, wheel, km, simulate, settings, mu, r0, 
                 return _Step(None, None, dkm, trials)
             nxt = _evaluate(prof, simulate, settings, mu, r0)
             if nxt.run is None:
-                return _Step(nxt, x, dkm, trials, runs=it)
+                return _Step(nxt, x, dkm, trials, runs=it, total_runs=done + it)
             r = _on_grid(nxt.rate, n)
             resid = x - dkm * r
             res = float(np.abs(resid).max())
@@ -538,8 +542,9 @@ def _take_implicit_step(cur, sigma, dkm, wheel, km, simulate, settings, mu, r0, 
         err = _step_error_mm(r_start, r, dkm) if settings.step_tolerance_mm is not None else np.nan
         shorter = 0.5 if res > tol else _shorter(err, settings.step_tolerance_mm)
         if shorter is None or trials >= MAX_REJECTIONS:
-            return _Step(nxt, x, dkm, trials, err, runs=it, residual_mm=res * 1e3)
+            return _Step(nxt, x, dkm, trials, err, runs=it, residual_mm=res * 1e3, total_runs=done + it)
         trials += 1
+        done += it
         dkm *= shorter
 
 

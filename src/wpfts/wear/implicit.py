@@ -52,4 +52,3 @@ class PointRoots:
         ok = (np.abs(dx) > 0) & (df * dx > 0)
         secant = np.where(ok, x - f * np.divide(dx, df, out=np.ones_like(dx), where=ok), fixed)
         return np.clip(secant, fixed, x - 4.0 * f)
-
