@@ -430,6 +430,48 @@ def test_implicit_step_control_gives_the_controlled_loops_depth_from_below(short
     assert d1 == pytest.approx(explicit, rel=0.08) and d2 == pytest.approx(explicit, rel=0.08)
 
 
+def test_a_shortened_track_stands_for_the_whole_track():
+    """wear.track_share (wpfts.wear.sections): the shortened paper's track's weights make up the whole track's
+    length exactly (each tangent and circular part at 1/share, the transitions at 1); a weight of 2 on every
+    sample doubles a run's wear and its distance and leaves its rate; and on the paper's track at a third
+    (6.3 km of 15.1) the wear rate of S1002 new is the whole track's within 3 % in its largest value, 2 % in the
+    worn area and 5 % in L1 across the profile (measured: +0.1 %, +0.8 %, 1.1 %; another irregularity seed on
+    the whole track: +0.8 %, −0.5 %, 1.6 %)."""
+    from wpfts.track.layout import design_layout
+    from wpfts.wear.run import loop_vehicle
+    from wpfts.wear.sections import short_track
+
+    cfg = load_config()
+    tc = cfg["track"]
+    full = design_layout(tc["curves"], tc["straight_m"], tc["transitions"], tc["directions"]).length
+    short = short_track(tc, 1 / 3)
+    lengths = np.diff(np.concatenate(([0.0], short.ends)))
+    assert np.sum(lengths * short.weights) == pytest.approx(full, rel=1e-12)
+    assert short.ends[-1] < 0.45 * full
+    with pytest.raises(InputError, match="track_share"):
+        short_track(tc, 1.5)
+
+    layout = design_layout(tc["curves"], tc["straight_m"], tc["transitions"], tc["directions"])
+    irr, _ = configured_irregularities(tc["irregularities"], layout.length, cfg["seeds"]["irregularities"])
+    veh = loop_vehicle(cfg["vehicle"], cfg["wear"])
+    s = WearSettings()
+    wheel = wheel_profile("S1002", 1e-4)
+
+    def rate(track, weight):
+        res = prepare_track_run(wheel, track_params(cfg), track, irr, cfg["contact"], veh, cfg["geometry"]).run()
+        assert res.status == "ok"
+        rw = A.run_wear(res.stored(), wheel, s.law, cfg["contact"]["mu"], 0.46, every=1, weight=weight)
+        return rw, smoothed_rate(rw, s)[0]
+
+    (rw1, whole), (rw2, twice) = rate(tc, None), rate(tc, lambda x: np.full(np.shape(x), 2.0))
+    assert np.allclose(rw2.depth, 2 * rw1.depth, rtol=1e-12, atol=0) and rw2.distance == pytest.approx(2 * rw1.distance)
+    assert np.allclose(twice, whole, rtol=1e-9, atol=1e-20)
+    _, third = rate(short.track, short.weight)
+    assert third.max() == pytest.approx(whole.max(), rel=0.03)
+    assert third.sum() == pytest.approx(whole.sum(), rel=0.02)
+    assert np.abs(third - whole).sum() < 0.05 * whole.sum()
+
+
 def _rate_of_one_run(cfg, irr, profile, vehicle):
     """The loop's smoothed wear rate (mm per 10 000 km across the profile) of one run of ``profile``."""
     res = prepare_track_run(profile, track_params(cfg), cfg["track"], irr, cfg["contact"], vehicle).run()

@@ -327,15 +327,14 @@ class RunWear:
         return self.depth[list(rows)].mean(axis=0)
 
 
-def patch_rows(run, sigma_of_y, radius_of_y, mu: float, every: int = 1) -> tuple[np.ndarray, list]:
+def patch_rows(run, sigma_of_y, radius_of_y, mu: float, every: int = 1, weight=None) -> tuple[np.ndarray, list]:
     """The kernel's patch array of a stored run (every ``every``-th sample; each wheelset, side, patch in
     contact) and the wheel order. ``sigma_of_y``, ``radius_of_y``: the wheel's arc length and rolling radius
-    (m) at its lateral coordinate y (m)."""
-    from wpfts.assess.wear import interval_weights
-
+    (m) at its lateral coordinate y (m). ``weight``: the distance each sample stands for is its own times
+    ``weight(s)`` at its track distance s (a shortened track standing for the full one, :mod:`wpfts.wear.sections`)."""
     c = {k: np.asarray(run[f"contact/{k}"][::every], float) for k in ("N", "xi", "eta", "spin", "s_wheel", "a", "b")}
     n, nw = c["N"].shape[:2]
-    ds = interval_weights(np.asarray(run["time/s"][::every], float))
+    ds = sample_distances(run, every, weight)
     V = np.asarray(run["time/V"][::every], float)
     on = c["N"] > 0
     idx = np.nonzero(on)  # (sample, wheelset, side, patch)
@@ -353,17 +352,30 @@ def patch_rows(run, sigma_of_y, radius_of_y, mu: float, every: int = 1) -> tuple
     return rows, [(k, side) for k in range(nw) for side in ("right", "left")]
 
 
-def run_wear(run, profile, law: WearLaw, mu: float, r0: float, dsigma: float = 1e-4, every: int = 1) -> RunWear:
+def sample_distances(run, every: int = 1, weight=None) -> np.ndarray:
+    """The distance (m) each of a stored run's every ``every``-th sample stands for: half the way to each
+    neighbour, times ``weight(s)`` at its track distance s if given."""
+    from wpfts.assess.wear import interval_weights
+
+    s = np.asarray(run["time/s"][::every], float)
+    ds = interval_weights(s)
+    return ds if weight is None else ds * weight(s)
+
+
+def run_wear(
+    run, profile, law: WearLaw, mu: float, r0: float, dsigma: float = 1e-4, every: int = 1, weight=None
+) -> RunWear:
     """The wear of every wheel of a stored run (``run`` as :func:`wpfts.vehicle.simulate.read_run` returns it,
     or ``RunResult.stored()``) on the wheel profile ``profile`` with nominal rolling radius ``r0`` (m), from
-    every ``every``-th sample (each standing for the distance to its neighbours)."""
+    every ``every``-th sample (each standing for the distance to its neighbours, times ``weight(s)`` if given:
+    the run's distance is then the distance its weighed samples stand for)."""
     from wpfts.wear.update import arc_length
 
     if not (0 < mu < 1.5 and r0 > 0 and dsigma > 0):
         raise InputError(f"wear: need 0 < mu < 1.5, r0 > 0, grid step > 0 (got {mu}, {r0}, {dsigma})")
     sig_pts = arc_length(profile)
     rows, wheels = patch_rows(
-        run, lambda y: np.interp(y, profile.y, sig_pts), lambda y: r0 + profile.z_at(y), mu, every
+        run, lambda y: np.interp(y, profile.y, sig_pts), lambda y: r0 + profile.z_at(y), mu, every, weight
     )
     sigma = np.arange(0.0, sig_pts[-1] + 0.5 * dsigma, dsigma)
     out = np.zeros((len(wheels), sigma.size))
@@ -371,4 +383,5 @@ def run_wear(run, profile, law: WearLaw, mu: float, r0: float, dsigma: float = 1
     mat, wmap = law.arrays()
     wear_kernel(np.ascontiguousarray(rows), mat, wmap, law.tables(), 0.0, dsigma, out, volume)
     s = np.asarray(run["time/s"][::every], float)
-    return RunWear(sigma, out, volume, float(s[-1] - s[0]), wheels)
+    distance = float(s[-1] - s[0]) if weight is None else float(sample_distances(run, every, weight).sum())
+    return RunWear(sigma, out, volume, distance, wheels)

@@ -99,6 +99,9 @@ class WearSettings:
     step_scheme: str = "explicit"
     implicit_tolerance_mm: float = 0.005
     implicit_iterations: int = 4
+    #: the share of the circular parts and the straight the loop's runs take (1: the whole track;
+    #: :mod:`wpfts.wear.sections`)
+    track_share: float = 1.0
     law: WearLaw = field(default_factory=WearLaw)
 
     def __post_init__(self):
@@ -118,6 +121,8 @@ class WearSettings:
                 raise InputError(f"wear.{key} = {v!r}: must be > 0 (or null)")
         if self.step_scheme not in STEP_SCHEMES:
             raise InputError(f"wear.step_scheme = {self.step_scheme!r}: one of {', '.join(STEP_SCHEMES)}")
+        if not (np.isfinite(self.track_share) and 0 < self.track_share <= 1):
+            raise InputError(f"wear.track_share = {self.track_share!r}: must lie in (0, 1]")
         if not (self.implicit_tolerance_mm > 0 and self.implicit_iterations >= 1):
             raise InputError("wear.implicit: tolerance_mm must be > 0 and max_iterations >= 1")
 
@@ -151,6 +156,7 @@ class WearSettings:
                 "step_scheme": w["step_scheme"],
                 "implicit_tolerance_mm": float(w["implicit"]["tolerance_mm"]),
                 "implicit_iterations": int(w["implicit"]["max_iterations"]),
+                "track_share": float(w["track_share"]),
             }
         with keys_of("contact"):
             grid = contact["fastsim_grid"]
@@ -262,16 +268,28 @@ class _Evaluated:
     factor: float = 1.0
 
 
-def _evaluate(profile, simulate, settings, mu, r0) -> _Evaluated:
-    """Run the track on ``profile`` and take its wear rate (``run`` None when the run did not complete)."""
-    res = simulate(profile)
-    run = res.stored() if res.status == "ok" else None
-    if run is None:
-        return _Evaluated(profile, res, None)
-    every = max(1, int(round(float(res.fs) / settings.sample_hz)))
-    rw = run_wear(run, profile, settings.law, mu, r0, every=every)
-    rate, factor = smoothed_rate(rw, settings)
-    return _Evaluated(profile, res, run, rw, rate, factor)
+@dataclass(frozen=True)
+class _Runs:
+    """How the loop takes a profile state's wear rate: ``simulate(profile)`` runs the track, the wear of the
+    run's samples (each standing for its distance times ``weight(s)`` if given: a shortened track,
+    :mod:`wpfts.wear.sections`) with the loop's law, friction ``mu`` and nominal rolling radius ``r0``."""
+
+    simulate: object
+    settings: WearSettings
+    mu: float
+    r0: float
+    weight: object = None
+
+    def evaluate(self, profile) -> _Evaluated:
+        """Run the track on ``profile`` and take its wear rate (``run`` None when the run did not complete)."""
+        res = self.simulate(profile)
+        run = res.stored() if res.status == "ok" else None
+        if run is None:
+            return _Evaluated(profile, res, None)
+        every = max(1, int(round(float(res.fs) / self.settings.sample_hz)))
+        rw = run_wear(run, profile, self.settings.law, self.mu, self.r0, every=every, weight=self.weight)
+        rate, factor = smoothed_rate(rw, self.settings)
+        return _Evaluated(profile, res, run, rw, rate, factor)
 
 
 def _rate_extra(ev: _Evaluated) -> dict:
@@ -345,6 +363,7 @@ def wear_evolution(
     resume: WearHistory | None = None,
     stop=None,
     stop_requested=None,
+    sample_weight=None,
 ) -> WearHistory:
     """Wear ``wheel`` over ``settings.total_km``, from 0 km or from the history ``resume`` (a checkpoint of
     the same wheel and settings, :mod:`wpfts.wear.checkpoint`).
@@ -357,7 +376,8 @@ def wear_evolution(
     worn further, ends the loop with its status, keeping the steps done. ``stop_requested()``, if given, is
     asked before every run (after the previous step's ``on_step``): a signal number ends the loop there with
     status ``stopped`` (:mod:`wpfts.stopping`). The status is ``ok`` only when the loop reached
-    ``settings.total_km``.
+    ``settings.total_km``. ``sample_weight(s)``: the weight of a run's sample at track distance s in its wear
+    (the runs on a shortened track standing for the full one, :mod:`wpfts.wear.sections`).
 
     The step (``settings.step_tolerance_mm`` set): the proposed step (:func:`_first_step_km`) is tried, the
     worn profile run, and the step's local error (:func:`_step_error_mm`) held against the tolerance; a step
@@ -371,6 +391,7 @@ def wear_evolution(
     sigma, depth = (hist.sigma, hist.depth) if hist.sigma.size else (None, None)
     targets = sorted(set(settings.save_km) | {settings.total_km})
     cur, ts = None, time.perf_counter()
+    runs = _Runs(simulate, settings, mu, r0, sample_weight)
 
     def stopped() -> bool:
         if stop_requested is not None and (signum := stop_requested()) is not None:
@@ -383,7 +404,7 @@ def wear_evolution(
             if stopped():
                 break
             ts = time.perf_counter()
-            cur = _evaluate(profile, simulate, settings, mu, r0)
+            cur = runs.evaluate(profile)
         if cur.run is None:
             extra = {"run_status": cur.res.status, **_run_row(cur.res)}
             hist.rows.append(_state_row(km, step, profile, measure, None, _zeros(depth), 1e-4, extra))
@@ -397,7 +418,7 @@ def wear_evolution(
         if why:
             break
         dkm = _first_step_km(cur.rate, km, targets, settings, hist.rows)
-        st = _take_step(cur, sigma, dkm, wheel, km, simulate, settings, mu, r0, stopped)
+        st = _take_step(cur, sigma, dkm, wheel, km, runs, stopped)
         if st.next is None:  # the profile update failed, or a stop was asked for during the trials
             if st.failure is not None:
                 hist.status, hist.reason = "profile update failed", f"at {km:.0f} km: {st.failure}"
@@ -475,11 +496,12 @@ class _Step:
     total_runs: int = 0
 
 
-def _take_step(cur, sigma, dkm, wheel, km, simulate, settings, mu, r0, stopped) -> _Step:
+def _take_step(cur, sigma, dkm, wheel, km, runs: _Runs, stopped) -> _Step:
     """The step from state ``cur`` (:class:`_Step`): the paper's rule, its explicit step under error control
     (``settings.step_tolerance_mm``), or the implicit step (``settings.step_scheme``)."""
+    settings = runs.settings
     if settings.step_scheme == "implicit":
-        return _take_implicit_step(cur, sigma, dkm, wheel, km, simulate, settings, mu, r0, stopped)
+        return _take_implicit_step(cur, sigma, dkm, wheel, km, runs, stopped)
     tol = settings.step_tolerance_mm
     trials = 0
     while True:
@@ -491,7 +513,7 @@ def _take_step(cur, sigma, dkm, wheel, km, simulate, settings, mu, r0, stopped) 
             return _Step(_Evaluated(prof, None, None), inc, dkm, trials)
         if stopped():
             return _Step(None, None, dkm, trials)
-        nxt = _evaluate(prof, simulate, settings, mu, r0)
+        nxt = runs.evaluate(prof)
         if nxt.run is None:  # the next state's run failed: the loop ends there, on its row
             return _Step(nxt, inc, dkm, trials, runs=1, total_runs=trials + 1)
         err = _step_error_mm(cur.rate, nxt.rate, dkm)
@@ -509,7 +531,7 @@ def _on_grid(rate: np.ndarray, n: int) -> np.ndarray:
     return out
 
 
-def _take_implicit_step(cur, sigma, dkm, wheel, km, simulate, settings, mu, r0, stopped) -> _Step:
+def _take_implicit_step(cur, sigma, dkm, wheel, km, runs: _Runs, stopped) -> _Step:
     """The implicit (backward Euler) step: the increment d that the rate at the step's end wears over the step,
     d = Δs · r(profile + d), solved point by point (:class:`wpfts.wear.implicit.PointRoots`) from the explicit
     step's d = Δs · r (each iterate one run) until the largest residual |d − Δs · r| is within
@@ -517,6 +539,7 @@ def _take_implicit_step(cur, sigma, dkm, wheel, km, simulate, settings, mu, r0, 
     ``settings.step_tolerance_mm``) solved with a local error above it (:func:`_step_error_mm`, the rates at the
     step's start and end), the step is shortened and solved again (at most :data:`MAX_REJECTIONS` times; then
     the last iterate is taken, flagged by its residual or error). The last iterate's run is the next state's."""
+    settings = runs.settings
     n, tol = sigma.size, settings.implicit_tolerance_mm * 1e-3
     r_start = _on_grid(cur.rate, n)
     trials = done = 0
@@ -529,7 +552,7 @@ def _take_implicit_step(cur, sigma, dkm, wheel, km, simulate, settings, mu, r0, 
                 return _Step(None, None, dkm, trials, failure=e)
             if stopped():
                 return _Step(None, None, dkm, trials)
-            nxt = _evaluate(prof, simulate, settings, mu, r0)
+            nxt = runs.evaluate(prof)
             if nxt.run is None:
                 return _Step(nxt, x, dkm, trials, runs=it, total_runs=done + it)
             r = _on_grid(nxt.rate, n)

@@ -47,6 +47,7 @@ from wpfts.vehicle.step_guard import FINEST_STEP_S, first_step, run_refined
 from wpfts.wear.checkpoint import NAME as CHECKPOINT
 from wpfts.wear.checkpoint import file_hashes, fingerprint, load_checkpoint, save_checkpoint
 from wpfts.wear.evolution import UNITS, WearHistory, WearSettings, reprofiling, wear_evolution
+from wpfts.wear.sections import short_track
 from wpfts.wear.update import arc_length
 
 SERIES = (
@@ -268,10 +269,13 @@ def configured_wear(
         rms = run_instability(res.stored(), q0)["sumY_rms_kN"]
         return f"ΣY RMS {rms:.1f} kN above its limit {limit_kN:.1f} kN" if rms > limit_kN else None
 
+    short = short_track(track_cfg, settings.track_share) if settings.track_share < 1 else None
+
     def simulate(profile):
         def prepare(dt):
             veh = {**vehicle, "dt_s": dt}
-            return prepare_track_run(profile, track_params, track_cfg, irregularities, contact, veh, geometry)
+            track = short.track if short is not None else track_cfg
+            return prepare_track_run(profile, track_params, track, irregularities, contact, veh, geometry)
 
         try:
             start = first_step(base_dt, previous)
@@ -314,6 +318,7 @@ def configured_wear(
             resume=resume,
             stop=stop,
             stop_requested=requested,
+            sample_weight=short.weight if short is not None else None,
         )
     summary = summarise(hist, limits, wear, hist.wall_time, wheel.name)
     if hist.status == "stopped":  # the checkpoint of the last step stands; no result is written

@@ -358,6 +358,7 @@ properties:
       step_tolerance_mm: {type: [number, "null"], exclusiveMinimum: 0, default: null}
       max_step_km: {type: [number, "null"], exclusiveMinimum: 0, default: null}
       step_scheme: {enum: [explicit, implicit], default: explicit}
+      track_share: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0}
       implicit:
         type: object
         default: {}
