@@ -34,10 +34,10 @@ def runs(rows: list[dict]) -> int:
     next state (``step_runs`` where the loop records it; else one trial per rejection under the explicit control)."""
     extra = 0
     for r in rows:
-        if "step_km" not in r:
+        if not np.isfinite(r.get("step_km", np.nan)):
             continue
         n, it = r.get("step_runs"), r.get("step_iterations")
-        rej = int(r.get("step_rejected", 0) or 0)
+        rej = int(np.nan_to_num(r.get("step_rejected", 0) or 0))
         if n is not None and np.isfinite(n) and n > 0:
             extra += int(n) - 1
         else:  # a loop that did not record it: its last trial's runs and one a rejection (a lower bound)
@@ -56,7 +56,7 @@ def main(argv=None) -> int:
         cells = []
         for k in args.at:
             upto = [r for r in rows if r["km"] <= k + 1e-6]
-            rej = int(np.nansum([r.get("step_rejected", 0) or 0 for r in upto]))
+            rej = int(np.nansum([r.get("step_rejected", 0) or 0 for r in upto]))  # NaN: a state without a step
             depth, area = at(rows, k, "max_depth_mm"), at(rows, k, "worn_area_mm2")
             cells.append("-" if np.isnan(depth) else f"{depth:.3f} / {area:.1f} ({len(upto)} + {rej}; {runs(upto)})")
         print(f"{d.name} | " + " | ".join(cells) + f" | reached {rows[-1]['km']:.0f} km")

@@ -472,6 +472,46 @@ def test_a_shortened_track_stands_for_the_whole_track():
     assert np.abs(third - whole).sum() < 0.05 * whole.sum()
 
 
+def test_the_loop_runs_its_shortened_track(tmp_path, repo):
+    """With wear.track_share the loop's first state is the shortened track's run, its samples weighed back:
+    the rate on record is that of the same run and weights taken by hand, bit for bit (the test track at a
+    half); the step the rate sets follows from it."""
+    import types
+
+    from wpfts.cli import configured_inputs
+    from wpfts.wear.run import configured_wear, loop_vehicle
+    from wpfts.wear.sections import short_track
+
+    cfg, wheel, irr, vehicle = configured_inputs(
+        types.SimpleNamespace(config=repo / "config" / "test.yaml", wheel=None, rail=None)
+    )
+    wear = {**cfg["wear"], "track_share": 0.5, "total_km": 200.0, "save_km": [200.0]}
+    configured_wear(
+        wheel,
+        tmp_path,
+        track_params=cfg["track_params"],
+        track_cfg=cfg["track"],
+        irregularities=irr,
+        contact=cfg["contact"],
+        vehicle=vehicle,
+        geometry=cfg["geometry"],
+        cci=cfg["cci"],
+        wear=wear,
+        limits=cfg["profiles"]["en15313_limits"],
+        log=lambda m: None,
+    )
+    first = pd.read_parquet(tmp_path / "evolution.parquet").iloc[0]
+    short = short_track(cfg["track"], 0.5)
+    veh = loop_vehicle(vehicle, wear)
+    res = prepare_track_run(wheel, cfg["track_params"], short.track, irr, cfg["contact"], veh, cfg["geometry"]).run()
+    s = WearSettings.from_config(wear, cfg["contact"])
+    every = max(1, int(round(res.fs / s.sample_hz)))
+    r0 = cfg["track_params"]["r0_mm"] * 1e-3
+    rw = A.run_wear(res.stored(), wheel, s.law, cfg["contact"]["mu"], r0, every=every, weight=short.weight)
+    assert first["max_rate_mm_per_10000km"] == smoothed_rate(rw, s)[0].max() * 1e7
+    assert float(res.stored()["time/s"][-1]) < 0.8 * short_track(cfg["track"], 1.0).ends[-1]
+
+
 def _rate_of_one_run(cfg, irr, profile, vehicle):
     """The loop's smoothed wear rate (mm per 10 000 km across the profile) of one run of ``profile``."""
     res = prepare_track_run(profile, track_params(cfg), cfg["track"], irr, cfg["contact"], vehicle).run()
