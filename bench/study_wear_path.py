@@ -16,7 +16,7 @@ import numpy as np
 
 
 def rows_of(d: Path) -> list[dict]:
-    if (d / "summary.json").exists():
+    if (d / "summary.json").exists() and not (d / "progress.json").exists():  # else it goes on to a longer mileage
         import pandas as pd
 
         return pd.read_parquet(d / "evolution.parquet").to_dict("records")

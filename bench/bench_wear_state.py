@@ -1,0 +1,60 @@
+"""What one state of the wear loop costs (issue 47 item 3): S1002 on the paper's track, the loop's own runs (1 ms,
+100 Hz), ``N`` states of 250 km each from new (the run, its wear, the smoothing, the update, the measures), on
+the whole track and on shortened ones (``wear.track_share``). Prints the median, min and max of the states'
+wall times (the first state, which compiles, left out) per share.
+
+    .venv/bin/python bench/bench_wear_state.py [--states 6] [--share 1 0.3333333333]
+"""
+
+import argparse
+import statistics
+import tempfile
+import types
+from pathlib import Path
+
+from wpfts.cli import configured_inputs
+from wpfts.wear.run import configured_wear
+
+
+def state_walls(share: float, states: int) -> list[float]:
+    cfg, wheel, irr, vehicle = configured_inputs(types.SimpleNamespace(config=None, wheel="S1002", rail="60E2"))
+    km = 250.0 * states
+    wear = {**cfg["wear"], "track_share": share, "max_step_km": 250.0, "total_km": km, "save_km": [km]}
+    with tempfile.TemporaryDirectory() as tmp:
+        summary = configured_wear(
+            wheel,
+            Path(tmp),
+            track_params=cfg["track_params"],
+            track_cfg=cfg["track"],
+            irregularities=irr,
+            contact=cfg["contact"],
+            vehicle=vehicle,
+            geometry=cfg["geometry"],
+            cci=cfg["cci"],
+            wear=wear,
+            limits=cfg["profiles"]["en15313_limits"],
+            log=lambda m: None,
+        )
+        import pandas as pd
+
+        rows = pd.read_parquet(Path(tmp) / "evolution.parquet")
+    assert summary["status"] == "ok"
+    return [float(w) for w in rows["wall_time_s"].dropna()][1:]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--states", type=int, default=6)
+    ap.add_argument("--share", nargs="+", type=float, default=[1.0, 0.3333333333])
+    a = ap.parse_args()
+    for share in a.share:
+        w = state_walls(share, a.states)
+        print(
+            f"track_share {share:.3g}: a state {statistics.median(w):.2f} s median "
+            f"(min {min(w):.2f}, max {max(w):.2f}; {len(w)} states)",
+            flush=True,
+        )
+
+
+if __name__ == "__main__":
+    main()
