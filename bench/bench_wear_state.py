@@ -13,7 +13,7 @@ import types
 from pathlib import Path
 
 from wpfts.cli import configured_inputs
-from wpfts.wear.run import configured_wear
+from wpfts.wear.run import wear_of_config
 
 
 def state_walls(share: float, states: int) -> list[float]:
@@ -21,19 +21,8 @@ def state_walls(share: float, states: int) -> list[float]:
     km = 250.0 * states
     wear = {**cfg["wear"], "track_share": share, "max_step_km": 250.0, "total_km": km, "save_km": [km]}
     with tempfile.TemporaryDirectory() as tmp:
-        summary = configured_wear(
-            wheel,
-            Path(tmp),
-            track_params=cfg["track_params"],
-            track_cfg=cfg["track"],
-            irregularities=irr,
-            contact=cfg["contact"],
-            vehicle=vehicle,
-            geometry=cfg["geometry"],
-            cci=cfg["cci"],
-            wear=wear,
-            limits=cfg["profiles"]["en15313_limits"],
-            log=lambda m: None,
+        summary = wear_of_config(
+            wheel, Path(tmp), cfg, irregularities=irr, vehicle=vehicle, wear=wear, log=lambda m: None
         )
         import pandas as pd
 

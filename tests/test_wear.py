@@ -479,27 +479,14 @@ def test_the_loop_runs_its_shortened_track(tmp_path, repo):
     import types
 
     from wpfts.cli import configured_inputs
-    from wpfts.wear.run import configured_wear, loop_vehicle
+    from wpfts.wear.run import loop_vehicle, wear_of_config
     from wpfts.wear.sections import short_track
 
     cfg, wheel, irr, vehicle = configured_inputs(
         types.SimpleNamespace(config=repo / "config" / "test.yaml", wheel=None, rail=None)
     )
     wear = {**cfg["wear"], "track_share": 0.5, "total_km": 200.0, "save_km": [200.0]}
-    configured_wear(
-        wheel,
-        tmp_path,
-        track_params=cfg["track_params"],
-        track_cfg=cfg["track"],
-        irregularities=irr,
-        contact=cfg["contact"],
-        vehicle=vehicle,
-        geometry=cfg["geometry"],
-        cci=cfg["cci"],
-        wear=wear,
-        limits=cfg["profiles"]["en15313_limits"],
-        log=lambda m: None,
-    )
+    wear_of_config(wheel, tmp_path, cfg, irregularities=irr, vehicle=vehicle, wear=wear, log=lambda m: None)
     first = pd.read_parquet(tmp_path / "evolution.parquet").iloc[0]
     short = short_track(cfg["track"], 0.5)
     veh = loop_vehicle(vehicle, wear)

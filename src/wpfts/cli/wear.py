@@ -46,20 +46,9 @@ def cmd_wear(args) -> int:
 
 
 def _wear_loop(args, out, cfg, wheel, irr, vehicle, wear) -> dict:
-    from wpfts.wear.run import configured_wear
+    from wpfts.wear.run import wear_of_config
 
-    return configured_wear(
-        wheel,
-        out,
-        track_params=cfg["track_params"],
-        track_cfg=cfg["track"],
-        irregularities=irr,
-        contact=cfg["contact"],
-        vehicle=vehicle,
-        geometry=cfg["geometry"],
-        cci=cfg["cci"],
-        wear=wear,
-        limits=cfg["profiles"]["en15313_limits"],
-        log=Progress(),  # a line per step at once, also when stderr goes to a file (hours of work)
-        fresh=args.fresh,
+    # a line per step at once, also when stderr goes to a file (hours of work)
+    return wear_of_config(
+        wheel, out, cfg, irregularities=irr, vehicle=vehicle, wear=wear, log=Progress(), fresh=args.fresh
     )

@@ -331,3 +331,34 @@ def configured_wear(
     write_history(hist, out, summary)  # the checkpoint of the last step stands: a resume redoes the final state
     (out / PROGRESS).unlink(missing_ok=True)
     return summary
+
+
+def wear_of_config(
+    wheel: Profile,
+    out: Path,
+    cfg: dict,
+    *,
+    irregularities,
+    vehicle: dict,
+    wear: dict | None = None,
+    log=print,
+    fresh: bool = False,
+) -> dict:
+    """:func:`configured_wear` with every section from the complete configuration ``cfg`` (with its
+    ``track_params``, as :func:`wpfts.cli.configured_inputs` gives it), the ``vehicle`` section and the ``wear``
+    section given (None: the configuration's)."""
+    return configured_wear(
+        wheel,
+        out,
+        track_params=cfg["track_params"],
+        track_cfg=cfg["track"],
+        irregularities=irregularities,
+        contact=cfg["contact"],
+        vehicle=vehicle,
+        geometry=cfg["geometry"],
+        cci=cfg["cci"],
+        wear=cfg["wear"] if wear is None else wear,
+        limits=cfg["profiles"]["en15313_limits"],
+        log=log,
+        fresh=fresh,
+    )
