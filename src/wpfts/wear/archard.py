@@ -327,14 +327,13 @@ class RunWear:
         return self.depth[list(rows)].mean(axis=0)
 
 
-def patch_rows(run, sigma_of_y, radius_of_y, mu: float, every: int = 1, weight=None) -> tuple[np.ndarray, list]:
+def patch_rows(run, sigma_of_y, radius_of_y, mu: float, ds: np.ndarray, every: int = 1) -> tuple[np.ndarray, list]:
     """The kernel's patch array of a stored run (every ``every``-th sample; each wheelset, side, patch in
     contact) and the wheel order. ``sigma_of_y``, ``radius_of_y``: the wheel's arc length and rolling radius
-    (m) at its lateral coordinate y (m). ``weight``: the distance each sample stands for is its own times
-    ``weight(s)`` at its track distance s (a shortened track standing for the full one, :mod:`wpfts.wear.sections`)."""
+    (m) at its lateral coordinate y (m); ``ds``: the distance each of those samples stands for
+    (:func:`sample_distances`)."""
     c = {k: np.asarray(run[f"contact/{k}"][::every], float) for k in ("N", "xi", "eta", "spin", "s_wheel", "a", "b")}
     n, nw = c["N"].shape[:2]
-    ds = sample_distances(run, every, weight)
     V = np.asarray(run["time/V"][::every], float)
     on = c["N"] > 0
     idx = np.nonzero(on)  # (sample, wheelset, side, patch)
@@ -374,8 +373,9 @@ def run_wear(
     if not (0 < mu < 1.5 and r0 > 0 and dsigma > 0):
         raise InputError(f"wear: need 0 < mu < 1.5, r0 > 0, grid step > 0 (got {mu}, {r0}, {dsigma})")
     sig_pts = arc_length(profile)
+    ds = sample_distances(run, every, weight)
     rows, wheels = patch_rows(
-        run, lambda y: np.interp(y, profile.y, sig_pts), lambda y: r0 + profile.z_at(y), mu, every, weight
+        run, lambda y: np.interp(y, profile.y, sig_pts), lambda y: r0 + profile.z_at(y), mu, ds, every
     )
     sigma = np.arange(0.0, sig_pts[-1] + 0.5 * dsigma, dsigma)
     out = np.zeros((len(wheels), sigma.size))
@@ -383,5 +383,5 @@ def run_wear(
     mat, wmap = law.arrays()
     wear_kernel(np.ascontiguousarray(rows), mat, wmap, law.tables(), 0.0, dsigma, out, volume)
     s = np.asarray(run["time/s"][::every], float)
-    distance = float(s[-1] - s[0]) if weight is None else float(sample_distances(run, every, weight).sum())
+    distance = float(s[-1] - s[0]) if weight is None else float(ds.sum())
     return RunWear(sigma, out, volume, distance, wheels)

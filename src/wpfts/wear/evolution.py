@@ -338,9 +338,7 @@ def _implicit_growth(prev: dict, settings: WearSettings) -> float:
 
 
 def _worn(profile, sigma, rate, dkm, wheel, km) -> tuple[Profile, np.ndarray]:
-    n = min(rate.size, sigma.size)
-    inc = np.zeros_like(sigma)
-    inc[:n] = rate[:n] * dkm
+    inc = _on_grid(rate, sigma.size) * dkm
     return _worn_by(profile, sigma, inc, wheel, km + dkm), inc
 
 
@@ -479,9 +477,9 @@ def _why_stop(hist, stop, km, step, rate, settings) -> bool:
 @dataclass
 class _Step:
     """One step taken from a state: the next state (evaluated, or only worn: ``res`` None), the depth increment
-    (m on the loop's arc-length grid), its mileage, the trials rejected before it, its error (mm: the explicit
-    step's local error, the implicit step's residual; NaN under the paper's rule) and the runs its last trial
-    took. ``next`` None: the update failed (``failure`` the error) or a stop was asked for during the trials."""
+    (m on the loop's arc-length grid), its mileage, the trials rejected before it, its local error (mm; NaN
+    without ``step_tolerance_mm``) and the runs its last trial took. ``next`` None: the update failed
+    (``failure`` the error) or a stop was asked for during the trials."""
 
     next: _Evaluated | None
     inc: np.ndarray | None
@@ -525,6 +523,7 @@ def _take_step(cur, sigma, dkm, wheel, km, runs: _Runs, stopped) -> _Step:
 
 
 def _on_grid(rate: np.ndarray, n: int) -> np.ndarray:
+    """``rate`` on the loop's arc-length grid of ``n`` points (a run's grid may end a point short or long)."""
     out = np.zeros(n)
     m = min(n, rate.size)
     out[:m] = rate[:m]

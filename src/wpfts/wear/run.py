@@ -270,12 +270,12 @@ def configured_wear(
         return f"ΣY RMS {rms:.1f} kN above its limit {limit_kN:.1f} kN" if rms > limit_kN else None
 
     short = short_track(track_cfg, settings.track_share) if settings.track_share < 1 else None
+    run_track = short.track if short is not None else track_cfg
 
     def simulate(profile):
         def prepare(dt):
             veh = {**vehicle, "dt_s": dt}
-            track = short.track if short is not None else track_cfg
-            return prepare_track_run(profile, track_params, track, irregularities, contact, veh, geometry)
+            return prepare_track_run(profile, track_params, run_track, irregularities, contact, veh, geometry)
 
         try:
             start = first_step(base_dt, previous)

@@ -26,7 +26,6 @@ class ShortTrack:
     and the weight of a sample at distance s (m) on it."""
 
     track: dict
-    share: float
     ends: np.ndarray
     weights: np.ndarray
 
@@ -46,4 +45,4 @@ def short_track(track: dict, share: float) -> ShortTrack:
     layout = design_layout(short["curves"], short["straight_m"], short["transitions"], short["directions"])
     ends = np.array([g.start + g.length for g in layout.segments])
     weights = np.array([1.0 if g.kind == "transition" else 1.0 / share for g in layout.segments])
-    return ShortTrack(short, float(share), ends, weights)
+    return ShortTrack(short, ends, weights)
