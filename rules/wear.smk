@@ -29,6 +29,7 @@ rule wear:
         **track_run_params(config),
         cci=config["cci"],
         wear=config["wear"],
+        seed=config["seeds"]["irregularities"],
         limits=config["profiles"]["en15313_limits"],
     script:
         "../scripts/wear.py"

@@ -22,6 +22,7 @@ def main(snakemake, log):
         track_params=p.track,
         track_cfg=p.track_cfg,
         irregularities=irr,
+        irregularity_seed=p.seed,
         contact=p.contact,
         vehicle=p.vehicle,
         geometry=p.geometry,

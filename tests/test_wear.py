@@ -288,10 +288,28 @@ def short_track(repo):
     layout = design_layout(tc["curves"], tc["straight_m"], tc["transitions"], tc["directions"])
     irr, _ = configured_irregularities(tc["irregularities"], layout.length, cfg["seeds"]["irregularities"])
 
-    def simulate(profile):
+    def simulate(profile, state):
         return prepare_track_run(profile, track_params(cfg), tc, irr, cfg["contact"], cfg["vehicle"]).run()
 
     return cfg, simulate
+
+
+@pytest.fixture(scope="module")
+def per_state_track(repo, short_track):
+    """The test track's runs with ``wear.realisations: per_state``: state k on its own realisation."""
+    from wpfts.wear.realisations import configured_realisations
+
+    cfg, _ = short_track
+    tc = cfg["track"]
+    layout = design_layout(tc["curves"], tc["straight_m"], tc["transitions"], tc["directions"])
+    irr, _ = configured_irregularities(tc["irregularities"], layout.length, cfg["seeds"]["irregularities"])
+    states = configured_realisations("per_state", irr, tc["irregularities"], cfg["seeds"]["irregularities"])
+
+    def simulate(profile, state):
+        irr_k = states.of_state(state)
+        return prepare_track_run(profile, track_params(cfg), tc, irr_k, cfg["contact"], cfg["vehicle"]).run()
+
+    return simulate
 
 
 def _measure(profile, run):
@@ -657,9 +675,9 @@ def test_loop_keeps_the_steps_done_when_a_run_fails(short_track):
     class Failed:
         status, reason = "derailed", "test"
 
-    def flaky(profile):
+    def flaky(profile, state):
         calls.append(profile.name)
-        return simulate(profile) if len(calls) < 3 else Failed()
+        return simulate(profile, state) if len(calls) < 3 else Failed()
 
     seen = []
     h = wear_evolution(
@@ -757,16 +775,25 @@ def _same_rows(a, b):
 
 
 @pytest.mark.parametrize(
-    "step", [{}, {"step_tolerance_mm": 0.004}, {"step_scheme": "implicit", "step_tolerance_mm": 0.004}]
+    "step",
+    [
+        {},
+        {"step_tolerance_mm": 0.004},
+        {"step_scheme": "implicit", "step_tolerance_mm": 0.004},
+        {"realisations": "per_state", "step_tolerance_mm": 0.004},
+    ],
 )
-def test_a_stopped_loop_goes_on_from_its_checkpoint_bit_for_bit(short_track, tmp_path, step):
+def test_a_stopped_loop_goes_on_from_its_checkpoint_bit_for_bit(short_track, per_state_track, tmp_path, step):
     """A loop killed after its first step, resumed from the checkpoint, then taken from 1500 km on to
     3000 km, ends exactly where one loop over 3000 km does: rows, depth, worn and saved profiles; with the
-    paper's step rule, with the step error control and with the implicit step (whose proposals read the
-    previous step's row)."""
+    paper's step rule, with the step error control, with the implicit step (whose proposals read the
+    previous step's row) and with a realisation of the irregularities per state (each state's from its
+    number, its trials' the next state's)."""
     from wpfts.wear.checkpoint import fingerprint, load_checkpoint, save_checkpoint
 
     cfg, simulate = short_track
+    if step.get("realisations") == "per_state":
+        simulate = per_state_track
     wheel = wheel_profile("S1002", 1e-4)
     full = WearSettings(total_km=3000.0, threshold_mm=0.03, save_km=(1500.0, 3000.0), **step)
     half = WearSettings(total_km=1500.0, threshold_mm=0.03, save_km=(1500.0,), **step)
@@ -903,3 +930,84 @@ def test_the_wear_rate_on_record_adds_up_to_the_worn_area(short_track):
         top = max(r.tread_rate_mm_per_10000km, r.flange_rate_mm_per_10000km)
         assert top == pytest.approx(r.max_rate_mm_per_10000km, rel=1e-12)
     assert (rows.tread_rate_mm_per_10000km > 0).all()  # S1002 on the test track wears its tread
+
+
+def test_each_states_realisation_has_the_tracks_spectrum_exactly(repo):
+    """wear.realisations: per_state: state 0 runs on the track's own irregularities, state k on its own draw of
+    the same spectrum: the same samples, and in each component (alignment, gauge, vertical, cross-level) the
+    same amplitude at every frequency of the DFT to rounding, so the same mean square (Parseval: the synthesis
+    sums cosines of fixed amplitudes on the DFT grid with random phases), while their phases are independent
+    (the mean cosine of the phase differences, over the band's frequencies, the components and three states,
+    within 0.06 of 0: five standard deviations). A measured irregularity file is one realisation: refused,
+    naming the keys."""
+    from wpfts.wear.realisations import configured_realisations
+
+    cfg = load_config(repo / "config" / "test.yaml")
+    tc = cfg["track"]
+    layout = design_layout(tc["curves"], tc["straight_m"], tc["transitions"], tc["directions"])
+    seed = cfg["seeds"]["irregularities"]
+    irr, _ = configured_irregularities(tc["irregularities"], layout.length, seed)
+    states = configured_realisations("per_state", irr, tc["irregularities"], seed)
+    assert (
+        states.of_state(0) is irr
+        and configured_realisations("fixed", irr, tc["irregularities"], seed).of_state(5) is irr
+    )
+    own = irr.components()
+    cosines = []
+    for k in (1, 2, 7):
+        draw = states.of_state(k)
+        np.testing.assert_array_equal(draw.s, irr.s)
+        for name, x in draw.components().items():
+            assert np.mean(x**2) == pytest.approx(np.mean(own[name] ** 2), rel=1e-9), (k, name)
+            X, O = np.fft.rfft(x), np.fft.rfft(own[name])
+            np.testing.assert_allclose(np.abs(X), np.abs(O), rtol=0, atol=1e-9 * np.abs(O).max())
+            band = np.abs(O) > 1e-9 * np.abs(O).max()  # the 2-200 m waves: 297 on the 600 m test track
+            assert band.sum() > 250, (k, name)
+            cosines.append(np.cos(np.angle(X[band]) - np.angle(O[band])))
+    assert abs(np.mean(np.concatenate(cosines))) < 0.06  # 3564 phase differences: 5 standard deviations
+    assert not np.array_equal(states.of_state(1).y_left, states.of_state(2).y_left)
+    np.testing.assert_array_equal(states.of_state(3).z_right, states.of_state(3).z_right)  # a state's draw is its own
+    measured = {**tc["irregularities"], "file": "measured.csv"}
+    with pytest.raises(InputError, match="wear.realisations = per_state: track.irregularities.file"):
+        configured_realisations("per_state", irr, measured, seed)
+    with pytest.raises(InputError, match="wear.realisations"):
+        WearSettings(realisations="every_state")
+
+
+def test_the_loop_runs_each_state_on_its_own_realisation(tmp_path, repo):
+    """With wear.realisations: per_state the loop's first state is the fixed loop's bit for bit (the track's
+    own irregularities), and its second state's rate is that of the first worn profile run by hand on
+    realisation 1 (not the track's own: the fixed loop's second state)."""
+    import types
+
+    from wpfts.cli import configured_inputs
+    from wpfts.profiles import read_profile
+    from wpfts.wear.realisations import configured_realisations
+    from wpfts.wear.run import loop_vehicle, wear_of_config
+
+    cfg, wheel, irr, vehicle = configured_inputs(
+        types.SimpleNamespace(config=repo / "config" / "test.yaml", wheel=None, rail=None)
+    )
+    evo = {}
+    for choice in ("fixed", "per_state"):
+        wear = {**cfg["wear"], "realisations": choice, "total_km": 400.0, "save_km": [200.0, 400.0]}
+        out = tmp_path / choice
+        wear_of_config(wheel, out, cfg, irregularities=irr, vehicle=vehicle, wear=wear, log=lambda m: None)
+        evo[choice] = pd.read_parquet(out / "evolution.parquet")
+    fixed, per = evo["fixed"], evo["per_state"]
+    assert per.iloc[0]["max_rate_mm_per_10000km"] == fixed.iloc[0]["max_rate_mm_per_10000km"]
+    assert per.iloc[1]["max_depth_mm"] == fixed.iloc[1]["max_depth_mm"]  # the first step: the same state's rate
+    assert per.iloc[1]["max_rate_mm_per_10000km"] != fixed.iloc[1]["max_rate_mm_per_10000km"]
+    worn = read_profile(tmp_path / "per_state" / "worn_200km.csv")
+    states = configured_realisations("per_state", irr, cfg["track"]["irregularities"], cfg["seeds"]["irregularities"])
+    veh = loop_vehicle(vehicle, wear)
+    res = prepare_track_run(
+        worn, cfg["track_params"], cfg["track"], states.of_state(1), cfg["contact"], veh, cfg["geometry"]
+    ).run()
+    s = WearSettings.from_config(wear, cfg["contact"])
+    every = max(1, int(round(res.fs / s.sample_hz)))
+    rw = A.run_wear(res.stored(), worn, s.law, cfg["contact"]["mu"], cfg["track_params"]["r0_mm"] * 1e-3, every=every)
+    by_hand = smoothed_rate(rw, s)[0].max() * 1e7
+    # the worn profile read back from its CSV (rounded): within 1e-6, while the fixed loop's is another run
+    assert per.iloc[1]["max_rate_mm_per_10000km"] == pytest.approx(by_hand, rel=1e-6)
+    assert abs(fixed.iloc[1]["max_rate_mm_per_10000km"] / by_hand - 1) > 1e-4

@@ -117,8 +117,11 @@ class Irregularities:
         }
 
 
-def synthesise(name: str, length: float, step: float = 0.25, wavelengths=(2.0, 200.0), seed: int = 0) -> Irregularities:
-    """Seeded irregularities of spectrum ``name`` over ``length`` m sampled every ``step`` m."""
+def synthesise(
+    name: str, length: float, step: float = 0.25, wavelengths=(2.0, 200.0), seed: int | tuple = 0
+) -> Irregularities:
+    """Seeded irregularities of spectrum ``name`` over ``length`` m sampled every ``step`` m (``seed``: an int, or
+    a tuple of ints: numpy's seed sequence of its entries)."""
     if not (length > 0 and 0 < step <= 0.5 and 0 < wavelengths[0] < wavelengths[1] and step <= wavelengths[0] / 4):
         raise InputError(
             f"irregularities: length {length} m, step {step} m, wavelengths {wavelengths} m: need "
@@ -145,8 +148,12 @@ def synthesise(name: str, length: float, step: float = 0.25, wavelengths=(2.0, 2
         comp["alignment"] + 0.5 * comp["gauge"],
         comp["vertical"] - 0.5 * comp["cross_level"],
         comp["vertical"] + 0.5 * comp["cross_level"],
-        f"{name} spectrum, {wavelengths[0]:g}-{wavelengths[1]:g} m, seed {seed}",
+        f"{name} spectrum, {wavelengths[0]:g}-{wavelengths[1]:g} m, seed {_seed_text(seed)}",
     )
+
+
+def _seed_text(seed) -> str:
+    return str(seed) if isinstance(seed, (int, np.integer)) else str(list(seed))
 
 
 FILE_COLUMNS = ("s_m", "y_left_mm", "y_right_mm", "z_left_mm", "z_right_mm")

@@ -35,6 +35,7 @@ from wpfts.profiles.profile import Profile
 from wpfts.stopping import signal_name
 from wpfts.wear.archard import RunWear, WearLaw, run_wear
 from wpfts.wear.implicit import PointRoots
+from wpfts.wear.realisations import CHOICES as REALISATIONS
 from wpfts.wear.update import arc_length, smooth_wear, worn_profile
 
 WHEEL_CHOICES = ("all", "leading")
@@ -102,6 +103,9 @@ class WearSettings:
     #: the share of the circular parts and the straight the loop's runs take (1: the whole track;
     #: :mod:`wpfts.wear.sections`)
     track_share: float = 1.0
+    #: ``fixed`` (every state on the track's irregularities) or ``per_state`` (state k on its own realisation of
+    #: their spectrum: :mod:`wpfts.wear.realisations`)
+    realisations: str = "fixed"
     law: WearLaw = field(default_factory=WearLaw)
 
     def __post_init__(self):
@@ -123,6 +127,8 @@ class WearSettings:
             raise InputError(f"wear.step_scheme = {self.step_scheme!r}: one of {', '.join(STEP_SCHEMES)}")
         if not (np.isfinite(self.track_share) and 0 < self.track_share <= 1):
             raise InputError(f"wear.track_share = {self.track_share!r}: must lie in (0, 1]")
+        if self.realisations not in REALISATIONS:
+            raise InputError(f"wear.realisations = {self.realisations!r}: one of {', '.join(REALISATIONS)}")
         if not (self.implicit_tolerance_mm > 0 and self.implicit_iterations >= 1):
             raise InputError("wear.implicit: tolerance_mm must be > 0 and max_iterations >= 1")
 
@@ -157,6 +163,7 @@ class WearSettings:
                 "implicit_tolerance_mm": float(w["implicit"]["tolerance_mm"]),
                 "implicit_iterations": int(w["implicit"]["max_iterations"]),
                 "track_share": float(w["track_share"]),
+                "realisations": w["realisations"],
             }
         with keys_of("contact"):
             grid = contact["fastsim_grid"]
@@ -270,19 +277,25 @@ class _Evaluated:
 
 @dataclass(frozen=True)
 class _Runs:
-    """How the loop takes a profile state's wear rate: ``simulate(profile)`` runs the track, the wear of the
-    run's samples (each standing for its distance times ``weight(s)`` if given: a shortened track,
-    :mod:`wpfts.wear.sections`) with the loop's law, friction ``mu`` and nominal rolling radius ``r0``."""
+    """How the loop takes a profile state's wear rate: ``simulate(profile, state)`` runs the track for state
+    number ``state``, the wear of the run's samples (each standing for its distance times ``weight(s)`` if given:
+    a shortened track, :mod:`wpfts.wear.sections`) with the loop's law, friction ``mu`` and nominal rolling
+    radius ``r0``."""
 
     simulate: object
     settings: WearSettings
     mu: float
     r0: float
     weight: object = None
+    #: the state the runs are for (its irregularities: :mod:`wpfts.wear.realisations`)
+    state: int = 0
+
+    def of_state(self, state: int) -> "_Runs":
+        return dataclasses.replace(self, state=state)
 
     def evaluate(self, profile) -> _Evaluated:
         """Run the track on ``profile`` and take its wear rate (``run`` None when the run did not complete)."""
-        res = self.simulate(profile)
+        res = self.simulate(profile, self.state)
         run = res.stored() if res.status == "ok" else None
         if run is None:
             return _Evaluated(profile, res, None)
@@ -366,7 +379,8 @@ def wear_evolution(
     """Wear ``wheel`` over ``settings.total_km``, from 0 km or from the history ``resume`` (a checkpoint of
     the same wheel and settings, :mod:`wpfts.wear.checkpoint`).
 
-    ``simulate(profile)`` runs the track on a profile and returns a ``RunResult``; ``measure(profile, run)``
+    ``simulate(profile, state)`` runs the track on a profile for state number ``state`` (0 the new profile;
+    its irregularities, ``settings.realisations``) and returns a ``RunResult``; ``measure(profile, run)``
     returns the profile's quantities (Sh_mm, Sd_mm, qR_mm, conicity_3mm, CCI; ``run`` may be None);
     ``on_step(history)`` is called after every step (to write what is done so far); ``stop(rows)``, if given,
     after every measured state: a reason (str) ends the loop there with status ``reprofiled`` (the wheel would
@@ -402,7 +416,7 @@ def wear_evolution(
             if stopped():
                 break
             ts = time.perf_counter()
-            cur = runs.evaluate(profile)
+            cur = runs.of_state(step).evaluate(profile)
         if cur.run is None:
             extra = {"run_status": cur.res.status, **_run_row(cur.res)}
             hist.rows.append(_state_row(km, step, profile, measure, None, _zeros(depth), 1e-4, extra))
@@ -416,7 +430,7 @@ def wear_evolution(
         if why:
             break
         dkm = _first_step_km(cur.rate, km, targets, settings, hist.rows)
-        st = _take_step(cur, sigma, dkm, wheel, km, runs, stopped)
+        st = _take_step(cur, sigma, dkm, wheel, km, runs.of_state(step + 1), stopped)
         if st.next is None:  # the profile update failed, or a stop was asked for during the trials
             if st.failure is not None:
                 hist.status, hist.reason = "profile update failed", f"at {km:.0f} km: {st.failure}"

@@ -47,6 +47,7 @@ from wpfts.vehicle.step_guard import FINEST_STEP_S, first_step, run_refined
 from wpfts.wear.checkpoint import NAME as CHECKPOINT
 from wpfts.wear.checkpoint import file_hashes, fingerprint, load_checkpoint, save_checkpoint
 from wpfts.wear.evolution import UNITS, WearHistory, WearSettings, reprofiling, wear_evolution
+from wpfts.wear.realisations import configured_realisations
 from wpfts.wear.sections import short_track
 from wpfts.wear.update import arc_length
 
@@ -220,6 +221,7 @@ def configured_wear(
     track_params: dict,
     track_cfg: dict,
     irregularities,
+    irregularity_seed: int,
     contact: dict,
     vehicle: dict,
     geometry: dict,
@@ -230,7 +232,9 @@ def configured_wear(
     fresh: bool = False,
 ) -> dict:
     """Wear ``wheel`` as configured; writes its checkpoint and progress into ``out`` after every step and its
-    results when it has ended (module text); returns the summary.
+    results when it has ended (module text); returns the summary. ``irregularities``: the track's, made with
+    ``irregularity_seed`` (the config's ``seeds.irregularities``, which also seeds the states' own with
+    ``wear.realisations: per_state``, :mod:`wpfts.wear.realisations`).
 
     The loop goes on from the checkpoint in ``out`` when it is of the same wheel, configuration and code
     (:mod:`wpfts.wear.checkpoint`) unless ``fresh``. A SIGTERM or SIGINT stops it before its next state's run,
@@ -245,6 +249,7 @@ def configured_wear(
         track_params=track_params,
         track_cfg=track_cfg,
         irregularities=irregularities,
+        irregularity_seed=int(irregularity_seed) if settings.realisations != "fixed" else None,
         contact=contact,
         vehicle={k: v for k, v in vehicle.items() if k != "keep_runs"},
         geometry=geometry,
@@ -271,11 +276,16 @@ def configured_wear(
 
     short = short_track(track_cfg, settings.track_share) if settings.track_share < 1 else None
     run_track = short.track if short is not None else track_cfg
+    states = configured_realisations(
+        settings.realisations, irregularities, track_cfg["irregularities"], irregularity_seed
+    )
 
-    def simulate(profile):
+    def simulate(profile, state):
+        irr = states.of_state(state)
+
         def prepare(dt):
             veh = {**vehicle, "dt_s": dt}
-            return prepare_track_run(profile, track_params, run_track, irregularities, contact, veh, geometry)
+            return prepare_track_run(profile, track_params, run_track, irr, contact, veh, geometry)
 
         try:
             start = first_step(base_dt, previous)
@@ -353,6 +363,7 @@ def wear_of_config(
         track_params=cfg["track_params"],
         track_cfg=cfg["track"],
         irregularities=irregularities,
+        irregularity_seed=cfg["seeds"]["irregularities"],
         contact=cfg["contact"],
         vehicle=vehicle,
         geometry=cfg["geometry"],

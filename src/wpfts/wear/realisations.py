@@ -1,0 +1,61 @@
+"""Which irregularities a wear state's run takes (``wear.realisations``; issue 47, path independence).
+
+``fixed`` (the paper's): every state runs on the track's own irregularities, one realisation of the spectrum
+repeated over the whole mileage, so that whatever that realisation wears more than the spectrum's mean (a
+burst, a band a few millimetres wide) is worn in at every state, coherently, for 150 000 km.
+
+``per_state``: state 0 runs on the track's own irregularities, and state k ≥ 1 on its own realisation of the
+same spectrum, band and sampling over the same length (seeded by the pair (``seeds.irregularities``, k)). A
+wheel in service does not run one 15 km realisation ten thousand times; the loop's rate at a state is then an
+unbiased draw of the spectrum's mean rate, and the profile after many states is worn by their mean: a Monte
+Carlo over the irregularities along the mileage, at the cost of one run a state as before. Measured in
+docs/model.md §18. A measured irregularity file is one realisation: ``per_state`` needs a spectrum.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from wpfts.config import keys_of
+from wpfts.errors import InputError
+from wpfts.track.irregularities import Irregularities, synthesise
+
+CHOICES = ("fixed", "per_state")
+
+
+@dataclass(frozen=True)
+class Realisations:
+    """The irregularities of each state: ``track``'s own at state 0 (and at every state when ``spectrum`` is
+    None), else realisation k of ``spectrum`` over ``track``'s length and sampling, band ``wavelengths`` (m)."""
+
+    track: Irregularities
+    spectrum: str | None = None
+    wavelengths: tuple = (2.0, 200.0)
+    seed: int = 0
+
+    def of_state(self, k: int) -> Irregularities:
+        if self.spectrum is None or k == 0:
+            return self.track
+        step = self.track.step
+        # a length half a sample short of the track's last point: the same number of points, so the same
+        # frequency grid and the same spectral amplitudes as the track's own
+        length = float(self.track.s[-1]) - 0.5 * step
+        return synthesise(self.spectrum, length, step, self.wavelengths, (self.seed, k))
+
+
+def configured_realisations(choice: str, track: Irregularities, irr_cfg: dict, seed: int) -> Realisations:
+    """The states' irregularities as ``wear.realisations`` = ``choice`` asks, from the track's own ``track``
+    (synthesised from the config's ``track.irregularities`` section ``irr_cfg`` with ``seed``, or read from its
+    file)."""
+    if choice not in CHOICES:
+        raise InputError(f"wear.realisations = {choice!r}: one of {', '.join(CHOICES)}")
+    if choice == "fixed":
+        return Realisations(track)
+    with keys_of("track.irregularities"):
+        file, spec, band = irr_cfg["file"], irr_cfg["spectrum"], irr_cfg["wavelengths_m"]
+    if file:
+        raise InputError(
+            f"wear.realisations = per_state: track.irregularities.file '{file}' is one measured realisation; "
+            "per-state realisations are drawn from a spectrum (track.irregularities.spectrum, no file)"
+        )
+    return Realisations(track, spec, tuple(float(w) for w in band), int(seed))
