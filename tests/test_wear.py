@@ -1011,3 +1011,22 @@ def test_the_loop_runs_each_state_on_its_own_realisation(tmp_path, repo):
     # the worn profile read back from its CSV (rounded): within 1e-6, while the fixed loop's is another run
     assert per.iloc[1]["max_rate_mm_per_10000km"] == pytest.approx(by_hand, rel=1e-6)
     assert abs(fixed.iloc[1]["max_rate_mm_per_10000km"] / by_hand - 1) > 1e-4
+
+
+def test_heuns_step_wears_the_mean_of_the_states_and_the_predictors_rate(short_track):
+    """wear.step_scheme: heun: the first step's worn area is the step times the mean of the state's worn-area
+    rate and that of the run on the explicit step's worn profile (the predictor: the explicit loop under error
+    control runs that same profile as its trial, its next state), to rounding; the next state is run on the
+    corrected profile, not the predictor's."""
+    cfg, simulate = short_track
+    wheel = wheel_profile("S1002", 1e-4)
+    quiet = {"r0": 0.46, "mu": 0.3, "log": lambda m: None}
+    common = {"total_km": 1000.0, "threshold_mm": 1.0, "max_step_km": 1000.0, "save_km": (1000.0,)}
+    explicit = wear_evolution(wheel, simulate, _measure, WearSettings(**common, step_tolerance_mm=1.0), **quiet)
+    heun = wear_evolution(wheel, simulate, _measure, WearSettings(**common, step_scheme="heun"), **quiet)
+    (a0, a1), h = (r["area_rate_mm2_per_10000km"] for r in explicit.rows), heun.rows
+    assert h[0]["area_rate_mm2_per_10000km"] == a0 and h[0]["step_km"] == 1000.0 and h[0]["step_runs"] == 2
+    assert h[1]["worn_area_mm2"] == pytest.approx(1000.0 * 0.5 * (a0 + a1) * 1e-4, rel=1e-9)
+    assert explicit.rows[1]["worn_area_mm2"] == pytest.approx(1000.0 * a0 * 1e-4, rel=1e-9)
+    assert abs(a1 / a0 - 1) > 1e-3  # the predictor's rate is another's: the test can tell the schemes apart
+    assert h[1]["area_rate_mm2_per_10000km"] not in (a0, a1)  # the corrected profile's own run

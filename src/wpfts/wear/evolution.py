@@ -39,7 +39,7 @@ from wpfts.wear.realisations import CHOICES as REALISATIONS
 from wpfts.wear.update import arc_length, smooth_wear, worn_profile
 
 WHEEL_CHOICES = ("all", "leading")
-STEP_SCHEMES = ("explicit", "implicit")
+STEP_SCHEMES = ("explicit", "implicit", "heun")
 #: columns of the evolution table and their units
 UNITS = {
     "km": "km",
@@ -94,8 +94,9 @@ class WearSettings:
     step_tolerance_mm: float | None = None
     #: the longest step, km (None: no bound)
     max_step_km: float | None = None
-    #: ``explicit`` (the paper's: a state's own rate over its step) or ``implicit`` (the step's end's rate,
-    #: the step's equation solved to ``implicit_tolerance_mm`` within ``implicit_iterations`` runs)
+    #: ``explicit`` (the paper's: a state's own rate over its step), ``implicit`` (the step's end's rate,
+    #: the step's equation solved to ``implicit_tolerance_mm`` within ``implicit_iterations`` runs) or ``heun``
+    #: (the mean of the state's rate and the rate at the explicit step's end: second order, two runs a step)
     #: (``step_tolerance_mm`` holds either scheme's local error)
     step_scheme: str = "explicit"
     implicit_tolerance_mm: float = 0.005
@@ -510,10 +511,12 @@ class _Step:
 
 def _take_step(cur, sigma, dkm, wheel, km, runs: _Runs, stopped) -> _Step:
     """The step from state ``cur`` (:class:`_Step`): the paper's rule, its explicit step under error control
-    (``settings.step_tolerance_mm``), or the implicit step (``settings.step_scheme``)."""
+    (``settings.step_tolerance_mm``), the implicit step or Heun's (``settings.step_scheme``)."""
     settings = runs.settings
     if settings.step_scheme == "implicit":
         return _take_implicit_step(cur, sigma, dkm, wheel, km, runs, stopped)
+    if settings.step_scheme == "heun":
+        return _take_heun_step(cur, sigma, dkm, wheel, km, runs, stopped)
     tol = settings.step_tolerance_mm
     trials = 0
     while True:
@@ -532,6 +535,37 @@ def _take_step(cur, sigma, dkm, wheel, km, runs: _Runs, stopped) -> _Step:
         shorter = _shorter(err, tol)
         if shorter is None or trials >= MAX_REJECTIONS:
             return _Step(nxt, inc, dkm, trials, err, runs=1, total_runs=trials + 1)
+        trials += 1
+        dkm *= shorter
+
+
+def _take_heun_step(cur, sigma, dkm, wheel, km, runs: _Runs, stopped) -> _Step:
+    """Heun's step (explicit trapezoid, second order): the explicit step's worn profile run (the predictor, for
+    the next state's irregularities), the profile then worn by the mean of the state's rate and the predictor's
+    over the step; the next state's own run is made on that profile. With ``settings.step_tolerance_mm`` the
+    step's local error (:func:`_step_error_mm`, the two rates) is held against it as for the explicit step."""
+    settings, n = runs.settings, sigma.size
+    trials = 0
+    while True:
+        try:
+            prof, inc = _worn(cur.profile, sigma, cur.rate, dkm, wheel, km)
+        except InputError as e:
+            return _Step(None, None, dkm, trials, failure=e)
+        if stopped():
+            return _Step(None, None, dkm, trials)
+        pred = runs.evaluate(prof)
+        if pred.run is None:  # the predictor's run failed: the loop ends on that profile's row
+            return _Step(pred, inc, dkm, trials, runs=1, total_runs=trials + 1)
+        err = _step_error_mm(cur.rate, pred.rate, dkm)
+        shorter = _shorter(err, settings.step_tolerance_mm)
+        if shorter is None or trials >= MAX_REJECTIONS:
+            mean = 0.5 * (_on_grid(cur.rate, n) + _on_grid(pred.rate, n))
+            try:
+                prof, inc = _worn(cur.profile, sigma, mean, dkm, wheel, km)
+            except InputError as e:
+                return _Step(None, None, dkm, trials, failure=e)
+            # the runs: the predictors and the corrected state's own (made when the loop evaluates it)
+            return _Step(_Evaluated(prof, None, None), inc, dkm, trials, err, runs=1, total_runs=trials + 2)
         trials += 1
         dkm *= shorter
 

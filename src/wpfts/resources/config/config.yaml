@@ -145,7 +145,7 @@ wear:                         # long-term wheel wear (paper Fig. 14): config/REA
   threshold_mm: 0.1           # largest depth of one update step
   step_tolerance_mm: null     # step error control, mm (null: the paper's rule; 0.01-0.02: see docs/model.md §18)
   max_step_km: null           # the longest step, km (null: none)
-  step_scheme: explicit       # explicit (the paper's: a state's rate over its step) | implicit (the step's end's rate: docs/model.md §18)
+  step_scheme: explicit       # explicit (the paper's: a state's rate over its step) | implicit (the step's end's rate) | heun (their mean: docs/model.md §18)
   implicit: {tolerance_mm: 0.005, max_iterations: 4}   # the implicit step's equation solved to this residual, mm, in at most this many runs
   track_share: 1.0            # the loop's runs take this share of each circular part and of the straight, weighed back (docs/model.md §18)
   realisations: fixed         # fixed: every state on the track's irregularities | per_state: state k on its own realisation of their spectrum (docs/model.md §18)
