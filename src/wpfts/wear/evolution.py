@@ -517,19 +517,27 @@ def _take_step(cur, sigma, dkm, wheel, km, runs: _Runs, stopped) -> _Step:
         return _take_implicit_step(cur, sigma, dkm, wheel, km, runs, stopped)
     if settings.step_scheme == "heun":
         return _take_heun_step(cur, sigma, dkm, wheel, km, runs, stopped)
-    tol = settings.step_tolerance_mm
+    return _explicit_trial(cur, sigma, dkm, wheel, km, runs, stopped, run=False)
+
+
+def _explicit_trial(cur, sigma, dkm, wheel, km, runs: _Runs, stopped, *, run: bool) -> _Step:
+    """The explicit step from state ``cur``: its worn profile, run when ``run`` or when a tolerance
+    (``settings.step_tolerance_mm``) holds its local error (:func:`_step_error_mm`, the rates at its start and
+    end), shortened and tried again while above it (at most :data:`MAX_REJECTIONS` times); the trial's run is
+    ``next``. Without either, the paper's rule: the step is taken and its profile not run here."""
+    tol = runs.settings.step_tolerance_mm
     trials = 0
     while True:
         try:
             prof, inc = _worn(cur.profile, sigma, cur.rate, dkm, wheel, km)
         except InputError as e:
             return _Step(None, None, dkm, trials, failure=e)
-        if tol is None:
+        if not run and tol is None:
             return _Step(_Evaluated(prof, None, None), inc, dkm, trials)
         if stopped():
             return _Step(None, None, dkm, trials)
         nxt = runs.evaluate(prof)
-        if nxt.run is None:  # the next state's run failed: the loop ends there, on its row
+        if nxt.run is None:  # the trial's run failed: the loop ends there, on its row
             return _Step(nxt, inc, dkm, trials, runs=1, total_runs=trials + 1)
         err = _step_error_mm(cur.rate, nxt.rate, dkm)
         shorter = _shorter(err, tol)
@@ -541,33 +549,19 @@ def _take_step(cur, sigma, dkm, wheel, km, runs: _Runs, stopped) -> _Step:
 
 def _take_heun_step(cur, sigma, dkm, wheel, km, runs: _Runs, stopped) -> _Step:
     """Heun's step (explicit trapezoid, second order): the explicit step's worn profile run (the predictor, for
-    the next state's irregularities), the profile then worn by the mean of the state's rate and the predictor's
-    over the step; the next state's own run is made on that profile. With ``settings.step_tolerance_mm`` the
-    step's local error (:func:`_step_error_mm`, the two rates) is held against it as for the explicit step."""
-    settings, n = runs.settings, sigma.size
-    trials = 0
-    while True:
-        try:
-            prof, inc = _worn(cur.profile, sigma, cur.rate, dkm, wheel, km)
-        except InputError as e:
-            return _Step(None, None, dkm, trials, failure=e)
-        if stopped():
-            return _Step(None, None, dkm, trials)
-        pred = runs.evaluate(prof)
-        if pred.run is None:  # the predictor's run failed: the loop ends on that profile's row
-            return _Step(pred, inc, dkm, trials, runs=1, total_runs=trials + 1)
-        err = _step_error_mm(cur.rate, pred.rate, dkm)
-        shorter = _shorter(err, settings.step_tolerance_mm)
-        if shorter is None or trials >= MAX_REJECTIONS:
-            mean = 0.5 * (_on_grid(cur.rate, n) + _on_grid(pred.rate, n))
-            try:
-                prof, inc = _worn(cur.profile, sigma, mean, dkm, wheel, km)
-            except InputError as e:
-                return _Step(None, None, dkm, trials, failure=e)
-            # the runs: the predictors and the corrected state's own (made when the loop evaluates it)
-            return _Step(_Evaluated(prof, None, None), inc, dkm, trials, err, runs=1, total_runs=trials + 2)
-        trials += 1
-        dkm *= shorter
+    the next state's irregularities; under ``settings.step_tolerance_mm`` as for the explicit step), the profile
+    then worn by the mean of the state's rate and the predictor's over the step; the next state's own run is
+    made on that profile (counted in ``total_runs``)."""
+    st = _explicit_trial(cur, sigma, dkm, wheel, km, runs, stopped, run=True)
+    if st.next is None or st.next.run is None:
+        return st
+    n = sigma.size
+    mean = 0.5 * (_on_grid(cur.rate, n) + _on_grid(st.next.rate, n))
+    try:
+        prof, inc = _worn(cur.profile, sigma, mean, st.km, wheel, km)
+    except InputError as e:
+        return _Step(None, None, st.km, st.rejected, failure=e)
+    return dataclasses.replace(st, next=_Evaluated(prof, None, None), inc=inc, total_runs=st.total_runs + 1)
 
 
 def _on_grid(rate: np.ndarray, n: int) -> np.ndarray:
