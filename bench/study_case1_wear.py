@@ -6,7 +6,7 @@ evolution figure (largest depth, equivalent conicity at 3 mm, MBS-based CCI and 
     .venv/bin/python bench/study_case1_wear.py S1002=DIR S1002=DIR2 total_wear=DIR3 ... --at 50000 100000 150000
 
 Prints a Markdown table (README, docs/model.md §18). Each DIR is one `wpfts wear --out DIR` (its
-evolution.csv is rewritten after every step, so a loop still running can be compared up to where it is).
+evolution table, or a running loop's checkpoint, so that a loop still running can be compared up to where it is).
 Given as LABEL=DIR, the loops of one label are an ensemble (e.g. the same profile on other irregularity
 seeds, `seeds.irregularities`): ``--at`` then prints, per label and mileage, the mean and the range of the
 largest depth and the conicity over the members, and the figure draws every member in its label's colour.
@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from study_wear_path import rows_of
 
 from wpfts.report.figures import new_figure, save
 
@@ -29,9 +30,10 @@ QUANTITIES = {
 
 
 def evolution(directory: Path) -> pd.DataFrame:
-    e = pd.read_csv(directory / "evolution.csv", comment="#")
+    """A finished loop's states, or a running one's from its checkpoint (``study_wear_path.rows_of``)."""
+    e = pd.DataFrame(rows_of(directory))
     if e.empty:
-        raise SystemExit(f"{directory}/evolution.csv: no state yet")
+        raise SystemExit(f"{directory}: no state yet")
     return e
 
 
