@@ -493,7 +493,7 @@ def _why_stop(hist, stop, km, step, rate, settings) -> bool:
 class _Step:
     """One step taken from a state: the next state (evaluated, or only worn: ``res`` None), the depth increment
     (m on the loop's arc-length grid), its mileage, the trials rejected before it, its local error (mm; NaN
-    without ``step_tolerance_mm``) and the runs its last trial took. ``next`` None: the update failed
+    where no trial was run: the paper's rule) and the runs its last trial took. ``next`` None: the update failed
     (``failure`` the error) or a stop was asked for during the trials."""
 
     next: _Evaluated | None

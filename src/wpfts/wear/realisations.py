@@ -14,7 +14,7 @@ docs/model.md §18. A measured irregularity file is one realisation: ``per_state
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from wpfts.config import keys_of
 from wpfts.errors import InputError
@@ -32,10 +32,18 @@ class Realisations:
     spectrum: str | None = None
     wavelengths: tuple = (2.0, 200.0)
     seed: int = 0
+    #: the last state's draw (a state's trial runs take the same draw): {k: irregularities}
+    _last: dict = field(default_factory=dict, compare=False, repr=False)
 
     def of_state(self, k: int) -> Irregularities:
         if self.spectrum is None or k == 0:
             return self.track
+        if k not in self._last:
+            self._last.clear()
+            self._last[k] = self._draw(k)
+        return self._last[k]
+
+    def _draw(self, k: int) -> Irregularities:
         step = self.track.step
         # a length half a sample short of the track's last point: the same number of points, so the same
         # frequency grid and the same spectral amplitudes as the track's own
