@@ -45,6 +45,26 @@ def lateral_grid(range_mm: float = 15.0, step_mm: float = 0.05) -> np.ndarray:
     return np.round(np.arange(-n, n + 1) * step_mm * 1e-3, 12)
 
 
+#: a contact point that moves across the wheel by more than this between neighbouring displacements of a
+#: table (0.05 mm apart by default) jumps: a smooth contact line moves < 0.5 mm there on new and worn S1002
+CONTACT_JUMP_MM = 2.0
+
+
+def contact_jumps(table, up_to_mm: float = 6.0) -> list[tuple[float, float]]:
+    """Contact jumps of a table within lateral displacements 0 … ``up_to_mm``: (|y|, how far the contact point
+    moves on the wheel), both mm, of each wheel where it is loaded on its flange side (the right wheel at y > 0,
+    the left one at y < 0), nearest the centre first. A jump is where the contact point moves by more than
+    :data:`CONTACT_JUMP_MM` between two neighbouring displacements; |y| is the middle of the two."""
+    y = np.asarray(table["y"]) * 1e3
+    out = []
+    for side, sign in (("right", 1.0), ("left", -1.0)):
+        s = np.asarray(table[f"s_{side}"]) * 1e3
+        mid, ds = sign * 0.5 * (y[1:] + y[:-1]), np.abs(np.diff(s))
+        hit = (mid > 0) & (mid <= up_to_mm) & (ds > CONTACT_JUMP_MM)
+        out += zip(mid[hit].round(6).tolist(), ds[hit].tolist())
+    return sorted(out)
+
+
 COARSE = 20  # coarse scan every COARSE stations (0.1 mm)
 
 

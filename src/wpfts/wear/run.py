@@ -34,7 +34,7 @@ from wpfts.contact.creep import friction
 from wpfts.errors import StepTooLarge
 from wpfts.files import atomic_path
 from wpfts.geometry.conicity import annex_b
-from wpfts.geometry.contact import lateral_grid
+from wpfts.geometry.contact import contact_jumps, lateral_grid
 from wpfts.geometry.layout import track_geometry
 from wpfts.profiles import write_profile
 from wpfts.profiles.dimensions import flange_dimensions, hollow_depth
@@ -90,6 +90,23 @@ def conicity_function(y, dr) -> dict:
     }
 
 
+def contact_jump_record(table) -> dict:
+    """What decides a state's nominal conicity, beside it: the wheels' contact jumps within 0–6 mm
+    (:func:`wpfts.geometry.contact.contact_jumps`; ``contact_jumps_n`` of them, both wheels), the one nearest
+    the nominal amplitude (``contact_jump_y_mm``, its displacement, and ``contact_jump_mm``, how far the contact
+    point moves on the wheel; NaN without one) and Δr at 3 mm (``dr_3mm_mm``). EN 15302 Annex B's wavelength is
+    decided near the orbit's turning points, so a jump near 3 mm, or one crossing it, moves the nominal value
+    by whatever Δr steps by there (docs/model.md §18)."""
+    jumps = contact_jumps(table)
+    near = min(jumps, key=lambda j: abs(j[0] - 3.0), default=(np.nan, np.nan))
+    return {
+        "contact_jumps_n": float(len(jumps)),
+        "contact_jump_y_mm": float(near[0]),
+        "contact_jump_mm": float(near[1]),
+        "dr_3mm_mm": float(np.interp(3e-3, table.y, table["dr"]) * 1e3),
+    }
+
+
 def profile_measures(track_params: dict, geometry: dict, cci: dict, static_wheel_load: float):
     """``measure(profile, run)`` of the loop: EN 15313 dimensions, the hollow depth, EN 15302 conicity (Annex B,
     on the configured rails, with roll: :func:`conicity_function`); of the run (NaN without one): the MBS-based
@@ -111,6 +128,7 @@ def profile_measures(track_params: dict, geometry: dict, cci: dict, static_wheel
             "hollow_mm": hollow * 1e3,
             "hollow_y_mm": y_hollow * 1e3,
             **conicity_function(table.y, table["dr"]),
+            **contact_jump_record(table),
             "CCI": np.nan,
             **dict.fromkeys(("sumY_rms_kN", "sumY_f0_Hz", "sumY_wheelset"), np.nan),
             "sumY_rms_limit_kN": instability_limit(static_wheel_load) * 1e-3,
@@ -234,7 +252,7 @@ def configured_wear(
     """Wear ``wheel`` as configured; writes its checkpoint and progress into ``out`` after every step and its
     results when it has ended (module text); returns the summary. ``irregularities``: the track's, made with
     ``irregularity_seed`` (the config's ``seeds.irregularities``, which also seeds the states' own with
-    ``wear.realisations: per_state``, :mod:`wpfts.wear.realisations`).
+    ``wear.realisations: per_state`` or ``per_segment``, :mod:`wpfts.wear.realisations`).
 
     The loop goes on from the checkpoint in ``out`` when it is of the same wheel, configuration and code
     (:mod:`wpfts.wear.checkpoint`) unless ``fresh``. A SIGTERM or SIGINT stops it before its next state's run,
