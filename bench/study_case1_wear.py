@@ -1,6 +1,7 @@
 """The paper's Case I check (Fig. 14) from `wpfts wear` output directories: the profiles compared at a common
 mileage (the largest all of them reached, or --km), each quantity linear between the loop's states, and the
-evolution figure (largest depth, equivalent conicity at 3 mm, MBS-based CCI and flange height against km).
+evolution figure (largest depth, worn area, equivalent conicity at 3 mm and its largest value over 2–4 mm, hollow
+depth, MBS-based CCI, flange height and qR against km).
 
     .venv/bin/python bench/study_case1_wear.py DIR [DIR ...] [--km 50000] [--figure docs/figures/case1_wear.png]
     .venv/bin/python bench/study_case1_wear.py S1002=DIR S1002=DIR2 total_wear=DIR3 ... --at 50000 100000 150000
@@ -27,6 +28,17 @@ QUANTITIES = {
     "CCI": "CCI, MBS-based (1/mm)",
     "Sh_mm": "flange height Sh (mm)",
 }
+#: the figure's panels: (column, axis label), a panel with two lines drawn solid and dashed
+PANELS = (
+    (("max_depth_mm", "largest depth (mm)"),),
+    (("worn_area_mm2", "worn area (mm²)"),),
+    (("conicity_3mm", "at 3 mm"), ("conicity_max_2_4mm", "largest over 2–4 mm")),
+    (("hollow_mm", "hollow depth (mm)"),),
+    (("CCI", "CCI, MBS-based (1/mm)"),),
+    (("Sh_mm", "flange height Sh (mm)"),),
+    (("qR_mm", "qR (mm)"), ("Sd_mm", "Sd − 20 (mm)")),
+    (("sumY_rms_kN", "ΣY RMS, worst wheelset (kN)"),),
+)
 
 
 def evolution(directory: Path) -> pd.DataFrame:
@@ -49,21 +61,29 @@ def at_km(e: pd.DataFrame, km: float) -> dict:
 
 
 def figure(evos: dict, km: float, path, groups: dict | None = None) -> None:
-    """The evolution of every loop; with ``groups`` (label: [names]) one colour and one legend entry a label."""
+    """The evolution of every loop (:data:`PANELS`); with ``groups`` (label: [names]) one colour and one legend
+    entry a label."""
     groups = groups or {name: [name] for name in evos}
-    fig, axes = new_figure(2, 2, height=6.0, width=8.5)
+    fig, axes = new_figure(4, 2, height=9.0, width=8.5)
     for k, (label_, names) in enumerate(groups.items()):
         for j, name in enumerate(names):
             e = evos[name]
-            for ax, (q, label) in zip(axes.ravel(), QUANTITIES.items()):
-                ax.plot(
-                    e.km * 1e-3,
-                    e[q],
-                    lw=1.4 if k == 0 and len(names) == 1 else 0.9,
-                    color="k" if k == 0 else f"C{k}",
-                    label=label_ if j == 0 else None,
-                )
-                ax.set_ylabel(label, fontsize=7)
+            for ax, panel in zip(axes.ravel(), PANELS):
+                for (q, label), ls in zip(panel, ("-", "--")):
+                    if q not in e:
+                        continue
+                    v = e[q] - 20.0 if q == "Sd_mm" else e[q]
+                    ax.plot(
+                        e.km * 1e-3,
+                        v,
+                        ls=ls,
+                        lw=1.4 if k == 0 and len(names) == 1 else 0.9,
+                        color="k" if k == 0 else f"C{k}",
+                        label=label_ if j == 0 and ls == "-" else None,
+                    )
+                ax.set_ylabel(" / ".join(label for _, label in panel), fontsize=7)
+    axes[1, 0].set_ylabel("equivalent conicity: at 3 mm (solid), largest over 2–4 mm (dashed)", fontsize=6)
+    axes[3, 0].set_ylabel("qR (solid), Sd − 20 (dashed), mm", fontsize=7)
     for ax in axes.ravel():
         ax.axvline(km * 1e-3, color="0.6", lw=0.6, ls="--")
         ax.set_xlabel("mileage (1000 km)", fontsize=7)

@@ -246,6 +246,34 @@ def test_each_state_records_the_conicity_function():
     assert f["conicity_max_2_4mm"] > 2 * f["conicity_3mm"]  # the stepped table: the jump, seen by the band only
 
 
+def test_each_state_records_its_contact_jumps():
+    """wpfts.geometry.contact.contact_jumps and the loop's record of them: on a table whose contact point steps
+    by 5 mm between two displacements, the jump is found there on each wheel (the left one mirrored), with its
+    size, and nothing where the contact line is smooth. On S1002/60E2 (1:40, with roll) both wheels jump at the
+    same |y|, and Δr steps there (the rolling radius changes with the contact point)."""
+    from wpfts.geometry.contact import contact_jumps
+    from wpfts.wear.run import contact_jump_record
+
+    class Table(dict):
+        y = property(lambda self: self["y"])
+
+    y = np.round(np.arange(-300, 301) * 0.05e-3, 12)
+    s = -10 * y - 5e-3 * (y > 2.5e-3)  # 0.5 mm per step, then 5.5 mm between 2.50 and 2.55 mm
+    t = Table(y=y, s_right=s, s_left=s[::-1], dr=0.2 * y)
+    assert contact_jumps(t) == [(pytest.approx(2.525), pytest.approx(5.5)), (pytest.approx(2.525), pytest.approx(5.5))]
+    rec = contact_jump_record(t)
+    assert rec["contact_jumps_n"] == 2 and rec["contact_jump_y_mm"] == pytest.approx(2.525)
+    assert rec["dr_3mm_mm"] == pytest.approx(0.6)
+    smooth = contact_jump_record(Table(y=y, s_right=-10 * y, s_left=10 * y, dr=0.2 * y))
+    assert smooth["contact_jumps_n"] == 0 and np.isnan(smooth["contact_jump_y_mm"])
+
+    table = track_geometry(wheel_profile("S1002"), "60E2").table(y=y, roll=True)
+    jumps = contact_jumps(table)
+    assert len(jumps) == 2 and jumps[0][0] == pytest.approx(jumps[1][0], abs=1e-9)
+    i = int(np.searchsorted(y * 1e3, jumps[0][0]))
+    assert abs(table["dr"][i] - table["dr"][i - 1]) > 5 * abs(table["dr"][i - 1] - table["dr"][i - 2])
+
+
 def test_reprofiling_mileage():
     rows = [
         {"km": 0, "Sh_mm": 28.0, "Sd_mm": 32.5, "qR_mm": 10.0, "conicity_3mm": 0.1},
@@ -1011,6 +1039,47 @@ def test_the_loop_runs_each_state_on_its_own_realisation(tmp_path, repo):
     # the worn profile read back from its CSV (rounded): within 1e-6, while the fixed loop's is another run
     assert per.iloc[1]["max_rate_mm_per_10000km"] == pytest.approx(by_hand, rel=1e-6)
     assert abs(fixed.iloc[1]["max_rate_mm_per_10000km"] / by_hand - 1) > 1e-4
+
+
+def test_each_segments_draw_wears_exactly_its_segment(per_state_track):
+    """wear.realisations: per_segment: the states of each wear.max_step_km of mileage run on that segment's
+    draw, and the steps end at the segments' ends, so that every draw wears exactly its segment's mileage. Where
+    the threshold cuts a step short, the next state runs the same draw on the relieved profile (per_state gives
+    it the next draw, and the cut draw less mileage); where it cuts none, the loop is per_state's, bit for bit."""
+    wheel = wheel_profile("S1002", 1e-4)
+    quiet = {"r0": 0.46, "mu": 0.3, "log": lambda m: None}
+    common = {"total_km": 500.0, "max_step_km": 250.0, "save_km": (500.0,)}
+
+    def loop(realisations, threshold_mm):
+        draws = []
+
+        def simulate(profile, k):
+            draws.append(k)
+            return per_state_track(profile, k)
+
+        s = WearSettings(**common, threshold_mm=threshold_mm, realisations=realisations)
+        return wear_evolution(wheel, simulate, _measure, s, **quiet).rows, draws
+
+    whole, _ = loop("per_state", 1.0)
+    same, draws = loop("per_segment", 1.0)
+    assert [r["km"] for r in same] == [0.0, 250.0, 500.0] and draws == [0, 1, 2]
+    for a, b in zip(whole, same):
+        assert {k: v for k, v in a.items() if k != "wall_time_s"} == {k: v for k, v in b.items() if k != "wall_time_s"}
+    rate0 = whole[0]["max_rate_mm_per_10000km"]
+    cut = rate0 * 100.0 * 1e-4  # the first state's rate wears this in 100 km: its step is cut to 100 km
+    rows, draws = loop("per_segment", cut)
+    km = [r["km"] for r in rows]
+    assert km[1] == pytest.approx(100.0, rel=1e-9) and draws[:2] == [0, 0]  # the cut draw goes on
+    assert 250.0 in km and km[-1] == 500.0  # the segments' ends are states
+    assert [r["realisation"] for r in rows] == draws == [int(np.floor(k / 250.0 + 1e-9)) for k in km]
+    # no step crosses a segment's end
+    assert all(r["step_km"] <= (r["realisation"] + 1) * 250.0 - r["km"] + 1e-9 for r in rows[:-1])
+    rows, draws = loop("per_state", cut)
+    assert draws[:2] == [0, 1] and [r["realisation"] for r in rows] == list(range(len(rows)))
+    with pytest.raises(InputError, match="wear.max_step_km"):
+        WearSettings(realisations="per_segment")
+    with pytest.raises(InputError, match="step_tolerance_mm"):
+        WearSettings(realisations="per_segment", max_step_km=250.0, step_tolerance_mm=0.01)
 
 
 def test_heuns_step_wears_the_mean_of_the_states_and_the_predictors_rate(short_track):

@@ -39,6 +39,9 @@ from wpfts.wear.realisations import CHOICES as REALISATIONS
 from wpfts.wear.update import arc_length, smooth_wear, worn_profile
 
 WHEEL_CHOICES = ("all", "leading")
+#: a mileage this close (in segments) below a segment's end counts as its end (the steps that end there sum to
+#: it only to rounding)
+SEGMENT_ROUNDING = 1e-9
 STEP_SCHEMES = ("explicit", "implicit", "heun")
 #: columns of the evolution table and their units
 UNITS = {
@@ -55,12 +58,17 @@ UNITS = {
     "conicity_max_2_4mm": "1",
     "conicity_np_per_m": "1/m",
     **{f"conicity_{a:g}mm": "1" for a in (1.0, 1.5, 2.0, 2.5, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0)},
+    "contact_jumps_n": "1",
+    "contact_jump_y_mm": "mm",
+    "contact_jump_mm": "mm",
+    "dr_3mm_mm": "mm",
     "CCI": "1/mm",
     "sumY_rms_kN": "kN",
     "sumY_f0_Hz": "Hz",
     "sumY_wheelset": "1",
     "sumY_rms_limit_kN": "kN",
     "run_status": "",
+    "realisation": "1",
     "run_dt_s": "s",
     "creep_step_p999": "1",
     "step_km": "km",
@@ -104,8 +112,9 @@ class WearSettings:
     #: the share of the circular parts and the straight the loop's runs take (1: the whole track;
     #: :mod:`wpfts.wear.sections`)
     track_share: float = 1.0
-    #: ``fixed`` (every state on the track's irregularities) or ``per_state`` (state k on its own realisation of
-    #: their spectrum: :mod:`wpfts.wear.realisations`)
+    #: ``fixed`` (every state on the track's irregularities), ``per_state`` (state k on its own realisation of
+    #: their spectrum) or ``per_segment`` (the states of each ``max_step_km`` of mileage on that segment's own
+    #: realisation: :mod:`wpfts.wear.realisations`)
     realisations: str = "fixed"
     law: WearLaw = field(default_factory=WearLaw)
 
@@ -130,6 +139,13 @@ class WearSettings:
             raise InputError(f"wear.track_share = {self.track_share!r}: must lie in (0, 1]")
         if self.realisations not in REALISATIONS:
             raise InputError(f"wear.realisations = {self.realisations!r}: one of {', '.join(REALISATIONS)}")
+        if self.realisations == "per_segment" and (
+            self.max_step_km is None or self.step_scheme != "explicit" or self.step_tolerance_mm is not None
+        ):
+            raise InputError(
+                "wear.realisations = per_segment: a segment is wear.max_step_km of mileage (set it), worn by "
+                "explicit steps that end at its end (wear.step_scheme: explicit, wear.step_tolerance_mm: null)"
+            )
         if not (self.implicit_tolerance_mm > 0 and self.implicit_iterations >= 1):
             raise InputError("wear.implicit: tolerance_mm must be > 0 and max_iterations >= 1")
 
@@ -176,6 +192,14 @@ class WearSettings:
                 bound=contact["traction_bound"],
             )
         return cls(**out, law=WearLaw(**kw))
+
+    def draw(self, step: int, km: float) -> int:
+        """Which realisation of the irregularities the state ``step`` at ``km`` runs on
+        (:mod:`wpfts.wear.realisations`; 0 the track's own, always with ``fixed``): its step number with
+        ``per_state``, the number of its ``max_step_km`` segment of mileage with ``per_segment``."""
+        if self.realisations == "per_segment":
+            return int(np.floor(km / self.max_step_km + SEGMENT_ROUNDING))
+        return step if self.realisations == "per_state" else 0
 
     def wheel_rows(self, nw: int) -> list[int]:
         return list(range(2 * nw)) if self.wheels == "all" else [0, 1]
@@ -333,6 +357,8 @@ def _first_step_km(rate: np.ndarray, km: float, targets, settings, rows) -> floa
     dkm = min(settings.threshold_mm * 1e-3 / rate.max(), nxt - km)
     if settings.max_step_km is not None:
         dkm = min(dkm, settings.max_step_km)
+    if settings.realisations == "per_segment":  # a segment's draw wears exactly its segment
+        dkm = min(dkm, (settings.draw(0, km) + 1) * settings.max_step_km - km)
     prev = rows[-2] if len(rows) >= 2 else {}
     err = prev.get("step_error_mm", np.nan)
     if settings.step_tolerance_mm is not None and np.isfinite(err):
@@ -417,21 +443,22 @@ def wear_evolution(
             if stopped():
                 break
             ts = time.perf_counter()
-            cur = runs.of_state(step).evaluate(profile)
+            cur = runs.of_state(settings.draw(step, km)).evaluate(profile)
         if cur.run is None:
-            extra = {"run_status": cur.res.status, **_run_row(cur.res)}
+            extra = {"run_status": cur.res.status, **_run_row(cur.res), "realisation": settings.draw(step, km)}
             hist.rows.append(_state_row(km, step, profile, measure, None, _zeros(depth), 1e-4, extra))
             hist.status, hist.reason = f"run {cur.res.status}", f"at {km:.0f} km: {cur.res.reason}"
             break
         if sigma is None:
             sigma, depth = cur.rw.sigma, np.zeros_like(cur.rw.sigma)
         dsig = float(sigma[1] - sigma[0])
-        hist.rows.append(_state_row(km, step, profile, measure, cur.run, depth, dsig, _rate_extra(cur)))
+        extra = {**_rate_extra(cur), "realisation": settings.draw(step, km)}
+        hist.rows.append(_state_row(km, step, profile, measure, cur.run, depth, dsig, extra))
         why = _why_stop(hist, stop, km, step, cur.rate, settings)
         if why:
             break
         dkm = _first_step_km(cur.rate, km, targets, settings, hist.rows)
-        st = _take_step(cur, sigma, dkm, wheel, km, runs.of_state(step + 1), stopped)
+        st = _take_step(cur, sigma, dkm, wheel, km, runs.of_state(settings.draw(step + 1, km + dkm)), stopped)
         if st.next is None:  # the profile update failed, or a stop was asked for during the trials
             if st.failure is not None:
                 hist.status, hist.reason = "profile update failed", f"at {km:.0f} km: {st.failure}"

@@ -9,7 +9,17 @@ same spectrum, band and sampling over the same length (seeded by the pair (``see
 wheel in service does not run one 15 km realisation ten thousand times; the loop's rate at a state is then an
 unbiased draw of the spectrum's mean rate, and the profile after many states is worn by their mean: a Monte
 Carlo over the irregularities along the mileage, at the cost of one run a state as before. Measured in
-docs/model.md §18. A measured irregularity file is one realisation: ``per_state`` needs a spectrum.
+docs/model.md §18.
+
+``per_segment``: the same draws, one for each segment of ``wear.max_step_km`` of mileage (segment j, from
+j·max_step_km, on draw j; the first on the track's own). The steps end at the segments' ends, so each draw wears
+exactly its segment's mileage: where the depth threshold cuts a step short (a draw that wears a narrow band
+fast), the next state runs the same draw on the relieved profile for the rest of the segment, instead of a new
+draw standing for a whole step. ``per_state`` gives such a draw less mileage than the others (the rest of its
+step goes to the next draw), an under-weighting of the draws that wear fastest; ``per_segment`` does not. Where
+the threshold never cuts a step, the two are the same loop.
+
+A measured irregularity file is one realisation: ``per_state`` and ``per_segment`` need a spectrum.
 """
 
 from __future__ import annotations
@@ -20,13 +30,14 @@ from wpfts.config import keys_of
 from wpfts.errors import InputError
 from wpfts.track.irregularities import Irregularities, synthesise
 
-CHOICES = ("fixed", "per_state")
+CHOICES = ("fixed", "per_state", "per_segment")
 
 
 @dataclass(frozen=True)
 class Realisations:
-    """The irregularities of each state: ``track``'s own at state 0 (and at every state when ``spectrum`` is
-    None), else realisation k of ``spectrum`` over ``track``'s length and sampling, band ``wavelengths`` (m)."""
+    """The irregularities of each draw k (a state's, or its segment's: ``WearSettings.draw``): ``track``'s own
+    at k = 0 (and at every k when ``spectrum`` is None), else realisation k of ``spectrum`` over ``track``'s
+    length and sampling, band ``wavelengths`` (m)."""
 
     track: Irregularities
     spectrum: str | None = None
@@ -63,7 +74,7 @@ def configured_realisations(choice: str, track: Irregularities, irr_cfg: dict, s
         file, spec, band = irr_cfg["file"], irr_cfg["spectrum"], irr_cfg["wavelengths_m"]
     if file:
         raise InputError(
-            f"wear.realisations = per_state: track.irregularities.file '{file}' is one measured realisation; "
-            "per-state realisations are drawn from a spectrum (track.irregularities.spectrum, no file)"
+            f"wear.realisations = {choice}: track.irregularities.file '{file}' is one measured realisation; "
+            "the states' realisations are drawn from a spectrum (track.irregularities.spectrum, no file)"
         )
     return Realisations(track, spec, tuple(float(w) for w in band), int(seed))

@@ -359,7 +359,7 @@ properties:
       max_step_km: {type: [number, "null"], exclusiveMinimum: 0, default: null}
       step_scheme: {enum: [explicit, implicit, heun], default: explicit}
       track_share: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0}
-      realisations: {enum: [fixed, per_state], default: fixed}
+      realisations: {enum: [fixed, per_state, per_segment], default: fixed}
       implicit:
         type: object
         default: {}
