@@ -51,15 +51,16 @@ CONTACT_JUMP_MM = 2.0
 
 
 def contact_jumps(table, up_to_mm: float = 6.0) -> list[tuple[float, float]]:
-    """Contact jumps of a table within lateral displacements 0 … ``up_to_mm``: (|y|, how far the contact point
-    moves on the wheel), both mm, of each wheel where it is loaded on its flange side (the right wheel at y > 0,
-    the left one at y < 0), nearest the centre first. A jump is where the contact point moves by more than
-    :data:`CONTACT_JUMP_MM` between two neighbouring displacements; |y| is the middle of the two."""
+    """Contact jumps of a table within lateral displacements ±``up_to_mm``: (|y|, how far the contact point
+    moves on the wheel), both mm, of either wheel on either side (a hollow tread's jumps are as often on the
+    wheel that runs on its field side as on the one that runs towards its flange), nearest the centre first. A
+    jump is where the contact point moves by more than :data:`CONTACT_JUMP_MM` between two neighbouring
+    displacements; |y| is the middle of the two."""
     y = np.asarray(table["y"]) * 1e3
+    mid = 0.5 * np.abs(y[1:] + y[:-1])
     out = []
-    for side, sign in (("right", 1.0), ("left", -1.0)):
-        s = np.asarray(table[f"s_{side}"]) * 1e3
-        mid, ds = sign * 0.5 * (y[1:] + y[:-1]), np.abs(np.diff(s))
+    for side in ("right", "left"):
+        ds = np.abs(np.diff(np.asarray(table[f"s_{side}"]) * 1e3))
         hit = (mid > 0) & (mid <= up_to_mm) & (ds > CONTACT_JUMP_MM)
         out += zip(mid[hit].round(6).tolist(), ds[hit].tolist())
     return sorted(out)
