@@ -4,6 +4,12 @@ loop took to get there, and the track runs they cost. Reads a finished loop's ``
 one's ``checkpoint.npz``.
 
     .venv/bin/python bench/study_wear_path.py DIR [DIR …] --at 10000 25000 50000 150000
+    .venv/bin/python bench/study_wear_path.py DIR_H DIR_H/2 [DIR_H/4 …] --richardson --at 75000 150000
+
+``--richardson``: the loops are the same loop at successive halvings of its mileage-step bound
+(``wear.max_step_km``): each pair's first-order Richardson estimate of the limit, 2·f(h/2) − f(h), of the largest
+depth and the worn area, and, from three on, the observed ratio of successive differences (0.5 for a
+first-order error).
 """
 
 from __future__ import annotations
@@ -45,11 +51,35 @@ def runs(rows: list[dict]) -> int:
     return len(rows) + extra
 
 
+def richardson(dirs: list[Path], mileages) -> int:
+    """The limit of successive halvings of the bound by first-order extrapolation (module text)."""
+    loops = [rows_of(d) for d in dirs]
+    for key, unit in (("max_depth_mm", "mm"), ("worn_area_mm2", "mm²")):
+        print(f"\n{key} ({unit}) | " + " | ".join(d.name for d in dirs) + " | Richardson of each pair | ratio")
+        for k in mileages:
+            f = np.array([at(rows, k, key) for rows in loops])
+            rich = 2 * f[1:] - f[:-1]
+            diffs = np.diff(f)
+            ratio = diffs[1:] / diffs[:-1] if diffs.size > 1 else np.array([])
+            print(
+                f"{k:.0f} km | "
+                + " | ".join(f"{v:.3f}" for v in f)
+                + " | "
+                + ", ".join(f"{v:.3f}" for v in rich)
+                + " | "
+                + (", ".join(f"{v:.2f}" for v in ratio) or "-")
+            )
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("dirs", nargs="+", type=Path)
     ap.add_argument("--at", nargs="+", type=float, default=[10000.0, 50000.0, 100000.0, 150000.0])
+    ap.add_argument("--richardson", action="store_true", help="the loops are successive halvings of the bound")
     args = ap.parse_args(argv)
+    if args.richardson:
+        return richardson(args.dirs, args.at)
     print("loop | " + " | ".join(f"{k:.0f} km: depth mm / area mm² (states + rejected; runs)" for k in args.at))
     for d in args.dirs:
         rows = rows_of(d)
