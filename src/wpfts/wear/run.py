@@ -94,9 +94,9 @@ def contact_jump_record(table) -> dict:
     """What decides a state's nominal conicity, beside it: the wheels' contact jumps within 0–6 mm
     (:func:`wpfts.geometry.contact.contact_jumps`; ``contact_jumps_n`` of them, both wheels), the one nearest
     the nominal amplitude (``contact_jump_y_mm``, its displacement's magnitude, and ``contact_jump_mm``, how far
-    the contact point moves on the wheel; NaN without one) and Δr at 3 mm (``dr_3mm_mm``). EN 15302 Annex B's wavelength is
-    decided near the orbit's turning points, so a jump near 3 mm, or one crossing it, moves the nominal value
-    by whatever Δr steps by there (docs/model.md §18)."""
+    the contact point moves on the wheel; NaN without one) and Δr at 3 mm (``dr_3mm_mm``). EN 15302 Annex B's
+    wavelength is decided near the orbit's turning points, so a jump near 3 mm, or one crossing it, moves the
+    nominal value by whatever Δr steps by there (docs/model.md §18)."""
     jumps = contact_jumps(table)
     near = min(jumps, key=lambda j: abs(j[0] - 3.0), default=(np.nan, np.nan))
     return {
