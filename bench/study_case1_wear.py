@@ -28,16 +28,16 @@ QUANTITIES = {
     "CCI": "CCI, MBS-based (1/mm)",
     "Sh_mm": "flange height Sh (mm)",
 }
-#: the figure's panels: (column, axis label), a panel with two lines drawn solid and dashed
+#: the figure's panels: (axis label, the columns drawn: the first solid, the second dashed; Sd drawn less 20 mm)
 PANELS = (
-    (("max_depth_mm", "largest depth (mm)"),),
-    (("worn_area_mm2", "worn area (mm²)"),),
-    (("conicity_3mm", "at 3 mm"), ("conicity_max_2_4mm", "largest over 2–4 mm")),
-    (("hollow_mm", "hollow depth (mm)"),),
-    (("CCI", "CCI, MBS-based (1/mm)"),),
-    (("Sh_mm", "flange height Sh (mm)"),),
-    (("qR_mm", "qR (mm)"), ("Sd_mm", "Sd − 20 (mm)")),
-    (("sumY_rms_kN", "ΣY RMS, worst wheelset (kN)"),),
+    ("largest depth (mm)", ("max_depth_mm",)),
+    ("worn area (mm²)", ("worn_area_mm2",)),
+    ("equivalent conicity: at 3 mm (solid), largest over 2–4 mm (dashed)", ("conicity_3mm", "conicity_max_2_4mm")),
+    ("hollow depth (mm)", ("hollow_mm",)),
+    ("CCI, MBS-based (1/mm)", ("CCI",)),
+    ("flange height Sh (mm)", ("Sh_mm",)),
+    ("qR (solid), Sd − 20 (dashed), mm", ("qR_mm", "Sd_mm")),
+    ("ΣY RMS, worst wheelset (kN)", ("sumY_rms_kN",)),
 )
 
 
@@ -68,22 +68,19 @@ def figure(evos: dict, km: float, path, groups: dict | None = None) -> None:
     for k, (label_, names) in enumerate(groups.items()):
         for j, name in enumerate(names):
             e = evos[name]
-            for ax, panel in zip(axes.ravel(), PANELS):
-                for (q, label), ls in zip(panel, ("-", "--")):
+            for ax, (label, columns) in zip(axes.ravel(), PANELS):
+                for q, ls in zip(columns, ("-", "--")):
                     if q not in e:
                         continue
-                    v = e[q] - 20.0 if q == "Sd_mm" else e[q]
                     ax.plot(
                         e.km * 1e-3,
-                        v,
+                        e[q] - 20.0 if q == "Sd_mm" else e[q],
                         ls=ls,
                         lw=1.4 if k == 0 and len(names) == 1 else 0.9,
                         color="k" if k == 0 else f"C{k}",
                         label=label_ if j == 0 and ls == "-" else None,
                     )
-                ax.set_ylabel(" / ".join(label for _, label in panel), fontsize=7)
-    axes[1, 0].set_ylabel("equivalent conicity: at 3 mm (solid), largest over 2–4 mm (dashed)", fontsize=6)
-    axes[3, 0].set_ylabel("qR (solid), Sd − 20 (dashed), mm", fontsize=7)
+                ax.set_ylabel(label, fontsize=6 if len(label) > 40 else 7)
     for ax in axes.ravel():
         ax.axvline(km * 1e-3, color="0.6", lw=0.6, ls="--")
         ax.set_xlabel("mileage (1000 km)", fontsize=7)

@@ -198,8 +198,13 @@ class WearSettings:
         (:mod:`wpfts.wear.realisations`; 0 the track's own, always with ``fixed``): its step number with
         ``per_state``, the number of its ``max_step_km`` segment of mileage with ``per_segment``."""
         if self.realisations == "per_segment":
-            return int(np.floor(km / self.max_step_km + SEGMENT_ROUNDING))
+            return self.segment(km)
         return step if self.realisations == "per_state" else 0
+
+    def segment(self, km: float) -> int:
+        """The number of the ``max_step_km`` segment of mileage that ``km`` lies in (its end counts as the
+        next one's start)."""
+        return int(np.floor(km / self.max_step_km + SEGMENT_ROUNDING))
 
     def wheel_rows(self, nw: int) -> list[int]:
         return list(range(2 * nw)) if self.wheels == "all" else [0, 1]
@@ -358,7 +363,7 @@ def _first_step_km(rate: np.ndarray, km: float, targets, settings, rows) -> floa
     if settings.max_step_km is not None:
         dkm = min(dkm, settings.max_step_km)
     if settings.realisations == "per_segment":  # a segment's draw wears exactly its segment
-        dkm = min(dkm, (settings.draw(0, km) + 1) * settings.max_step_km - km)
+        dkm = min(dkm, (settings.segment(km) + 1) * settings.max_step_km - km)
     prev = rows[-2] if len(rows) >= 2 else {}
     err = prev.get("step_error_mm", np.nan)
     if settings.step_tolerance_mm is not None and np.isfinite(err):
