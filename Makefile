@@ -26,9 +26,11 @@ run: $(STAMP)
 resume: $(STAMP)
 	$(BIN)/python -m wpfts.resume --cores $(CORES) $(ARGS)
 
-## test: the whole test suite (unit, physics, lint/format, a tiny end-to-end pipeline run)
+## test: the whole test suite (unit, physics, lint/format, a tiny end-to-end pipeline run), on CORES pytest-xdist
+## workers; the tests sharing a fixture run on one worker (tests/conftest.py); TESTCORES=0 runs them in this process
+TESTCORES ?= $(CORES)
 test: $(STAMP)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n $(TESTCORES) --dist loadgroup --no-loadscope-reorder
 
 ## test-cluster: a real one-node SLURM cluster (installed and started here, stopped afterwards) runs
 ## config/test.yaml through the SLURM executor; needs root and apt (Debian's slurm-wlm, munge)
