@@ -8,6 +8,7 @@ their dependants, which it re-runs on its next call)."""
 
 import json
 import logging
+import os
 import sys
 import time
 import traceback
@@ -133,6 +134,19 @@ if _main is not None and Path(getattr(_main, "__file__", "")).resolve().parent =
         _main.snakemake = _by_hand()
 
 
+def process_age_s() -> float:
+    """Seconds since this process was created. On Linux from the process's start in clock ticks since boot
+    (``/proc/self/stat``) against the boot-time clock: psutil's ``create_time()`` adds the boot time, which
+    Linux gives in whole seconds (``btime``), so its age is off by up to 1 s (0.5 s on the machine of
+    BENCHMARKS.md's rows before 2026-12-24: every job's logged start had that added)."""
+    try:
+        with open("/proc/self/stat") as f:
+            ticks = int(f.read().rsplit(")", 1)[1].split()[19])  # field 22, starttime
+        return time.clock_gettime(time.CLOCK_BOOTTIME) - ticks / os.sysconf("SC_CLK_TCK")
+    except (OSError, AttributeError, ValueError, IndexError):  # not Linux
+        return time.time() - psutil.Process().create_time()
+
+
 def run(snakemake, main):
     """Call ``main(snakemake)`` with logging to ``snakemake.log[0]``, the job recorded beside it; log and
     re-raise any error. A job run by hand (its record) logs to the terminal."""
@@ -148,7 +162,7 @@ def run(snakemake, main):
     log = logging.getLogger(snakemake.rule)
     # where a job's time goes (BENCHMARKS.md): the process start (interpreter, Snakemake's script preamble and
     # the imports) against the rule's own work
-    started = time.time() - psutil.Process().create_time()
+    started = process_age_s()
     t0 = time.perf_counter()
     try:
         main(snakemake, log)

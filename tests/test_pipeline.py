@@ -331,6 +331,23 @@ def test_a_job_runs_again_by_hand_from_its_record(test_run, tmp_path):
     assert r.returncode != 0 and "usage: python" in r.stderr and ".job.json" in r.stderr
 
 
+def test_a_jobs_logged_start_is_the_time_since_its_process_began():
+    """The "process start and imports" each job logs (scripts/_helpers.py ``process_age_s``): a process that
+    sleeps 0.3 s before asking is between 0.3 s and the wall time its parent saw old (the clock ticks'
+    0.01 s beside). psutil's ``create_time()`` is off by the boot time's fraction of a second, which had added
+    up to 1 s to every job's start."""
+    import time
+
+    code = f"import sys, time; time.sleep(0.3); sys.path.insert(0, {str(REPO / 'scripts')!r})\n"
+    code += "import _helpers; print(_helpers.process_age_s())"
+    t0 = time.perf_counter()
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    assert r.returncode == 0, r.stderr
+    age = float(r.stdout)
+    assert 0.3 - 0.01 <= age <= wall + 0.01, (age, wall)
+
+
 def test_second_dry_run_has_nothing_to_do(test_run):
     wd, cfg = test_run
     assert planned(wd, cfg) == {}
