@@ -4,6 +4,7 @@ PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+CLUSTER_STAMP := $(VENV)/.cluster-installed
 CORES ?= 2
 
 .PHONY: run resume test test-cluster bench lint report clean-venv clean-numba-cache
@@ -34,10 +35,15 @@ test: $(STAMP)
 
 ## test-cluster: a real one-node SLURM cluster (installed and started here, stopped afterwards) runs
 ## config/test.yaml through the SLURM executor; needs root and apt (Debian's slurm-wlm, munge)
-test-cluster: $(STAMP)
-	$(BIN)/python -m pip install --quiet -e '.[test,cluster]'
+test-cluster: $(CLUSTER_STAMP)
 	bash cluster/slurm_local.sh start
 	WPFTS_SLURM=1 $(BIN)/python -m pytest -q -s tests/cluster; rc=$$?; bash cluster/slurm_local.sh stop; exit $$rc
+
+# the SLURM executor plugin on top of the test install (.ci/run installs it before any test starts: pip must not
+# rewrite the environment under a running test)
+$(CLUSTER_STAMP): $(STAMP)
+	$(BIN)/python -m pip install --quiet -e '.[test,cluster]'
+	touch $(CLUSTER_STAMP)
 
 ## bench: the benchmarks in bench/ (figures for BENCHMARKS.md)
 bench: $(STAMP)

@@ -5,6 +5,7 @@ written) lengthens the jobs' logged starts.
 
     .venv/bin/python bench/snakemake_cpu.py -- .venv/bin/snakemake --cores 2 --configfile config/test.yaml
 
+The command must be Snakemake itself (not ``python -m wpfts.launch``, whose own process only waits): it
 prints the wall time, Snakemake's own user and system CPU, and its CPU per job (the jobs counted from
 Snakemake's "Finished job" lines).
 """
