@@ -5,7 +5,9 @@ transition, upward step), parameters from ``shared/reference/vehicle_contact.md`
 Q4 = 0.55, f5 = 2.5 Hz, Q5 = 0.9, f6 = 4 Hz, Q6 = 0.95, K = 1.024; Wd: f3 = f4 = 2 Hz, Q4 = 0.63;
 Wc: f3 = f4 = 8 Hz, Q4 = 0.63; band limits 0.4 and 100 Hz, Q = 1/√2). EN 12299's own table was not available;
 the ISO 8041 set is used and stated. They are applied in the frequency domain (|H| and phase of the
-analogue filter on the FFT grid), which avoids the bilinear transform's warping near 100 Hz.
+analogue filter on the FFT grid), which avoids the bilinear transform's warping near 100 Hz. The transforms
+are scipy.fft's: the same pocketfft as numpy.fft, bit for bit, but with its plans cached, which halves the
+time of a record whose length is prime (the default case's 135 841 samples, Bluestein's algorithm each time).
 
 N_MV = 6·√((a_XP95^Wd)² + (a_YP95^Wd)² + (a_ZP95^Wb)²): a_P95 is the 95th percentile of the weighted
 floor accelerations' RMS values over consecutive, non-overlapping 5 s blocks (EN 12299 uses 60 blocks =
@@ -15,6 +17,7 @@ floor accelerations' RMS values over consecutive, non-overlapping 5 s blocks (EN
 from __future__ import annotations
 
 import numpy as np
+from scipy import fft as sp_fft
 
 from wpfts.errors import InputError
 
@@ -51,9 +54,9 @@ def weighted(signal, fs: float, name: str) -> np.ndarray:
         raise InputError("comfort: the acceleration signal must be a finite 1-D array")
     if fs < 200:
         raise InputError(f"comfort: sampling rate {fs} Hz is too low for the 100 Hz band limit (>= 200 Hz)")
-    X = np.fft.rfft(x)
+    X = sp_fft.rfft(x)
     f = np.fft.rfftfreq(x.size, 1 / fs)
-    return np.fft.irfft(X * weighting_response(name, f), n=x.size)
+    return sp_fft.irfft(X * weighting_response(name, f), n=x.size)
 
 
 def block_rms(x, fs: float, block_s: float = BLOCK_S) -> np.ndarray:
