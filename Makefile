@@ -39,8 +39,7 @@ test-cluster: $(CLUSTER_STAMP)
 	bash cluster/slurm_local.sh start
 	WPFTS_SLURM=1 $(BIN)/python -m pytest -q -s tests/cluster; rc=$$?; bash cluster/slurm_local.sh stop; exit $$rc
 
-# the SLURM executor plugin on top of the test install (.ci/run installs it before any test starts: pip must not
-# rewrite the environment under a running test)
+# the SLURM executor plugin on top of the test install
 $(CLUSTER_STAMP): $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[test,cluster]'
 	touch $(CLUSTER_STAMP)

@@ -1,5 +1,9 @@
-"""config/test.yaml with some keys changed: the starting point of every workflow test's config."""
+"""config/test.yaml with some keys changed: the starting point of every workflow test's config; the locks
+that the pipeline tests share across pytest-xdist's workers."""
 
+import fcntl
+import os
+from contextlib import contextmanager
 from pathlib import Path
 
 import yaml
@@ -17,3 +21,22 @@ def changed_config(changes: dict) -> dict:
             node = node[k]
         node[last] = value
     return cfg
+
+
+def session_root(tmp_path_factory) -> Path:
+    """The directory every pytest-xdist worker of this session shares (the base of the workers' own), or
+    the session's base directory without xdist."""
+    base = tmp_path_factory.getbasetemp()
+    return base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
+
+
+@contextmanager
+def session_lock(root: Path, name: str, exclusive: bool = True):
+    """A lock held across this session's processes (``fcntl.flock`` on ``root/name.lock``): exclusive, or
+    shared with the other shared holders."""
+    with open(root / f"{name}.lock", "a") as f:
+        fcntl.flock(f, fcntl.LOCK_EX if exclusive else fcntl.LOCK_SH)
+        try:
+            yield
+        finally:
+            fcntl.flock(f, fcntl.LOCK_UN)

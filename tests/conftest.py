@@ -20,17 +20,23 @@ def repo():
 def pytest_collection_modifyitems(config, items):
     """Groups for pytest-xdist's ``--dist loadgroup`` (``make test``): a test module's tests share its
     module-scoped fixtures, so they run on one worker and each fixture is built once. test_pipeline.py is
-    the exception: its tests on the shared ``test_run`` form one group, each of its other tests (a pipeline
-    run of its own) is free to run beside it. The pipeline's tests come first (the longest work first, so
-    the workers end together; ``--no-loadscope-reorder`` keeps this order)."""
+    the exception: the shared run ``test_run`` is built once per session (tests/test_pipeline.py), its tests
+    that work in place on it form one group, those that copy it and run on the copy another
+    (``@pytest.mark.copies_the_test_run``, the longest), and each of the module's other tests (a pipeline
+    run of its own) is free. The in-place group comes first (it builds the run), then the free pipeline tests,
+    then the copying group (on the other worker, by when the run is there or nearly), then the rest;
+    ``--no-loadscope-reorder`` keeps this order."""
 
     def rank(item):
         if not item.module.__name__.endswith("test_pipeline"):
-            return 2
-        return 0 if "test_run" in item.fixturenames else 1
+            return 3
+        if "test_run" not in item.fixturenames:
+            return 1
+        return 2 if item.get_closest_marker("copies_the_test_run") else 0
 
+    groups = {0: "test_run", 2: "test_run_copies"}
     for item in items:
-        if rank(item) != 1:
-            group = "test_run" if rank(item) == 0 else item.module.__name__
-            item.add_marker(pytest.mark.xdist_group(group))
+        r = rank(item)
+        if r != 1:
+            item.add_marker(pytest.mark.xdist_group(groups.get(r, item.module.__name__)))
     items.sort(key=rank)

@@ -3,6 +3,7 @@
 Each test works in its own temporary directory (``--directory``), so nothing is written into the repo.
 """
 
+import contextlib
 import json
 import re
 import shutil
@@ -15,7 +16,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
-from _testcfg import changed_config
+from _testcfg import changed_config, session_lock, session_root
 
 from wpfts.assess.stability import VCR_STEP_LIMIT
 from wpfts.optimise.recommend import usable_samples
@@ -98,14 +99,43 @@ def test_ruff(args):
     assert r.returncode == 0, r.stdout + r.stderr
 
 
+@pytest.fixture(autouse=True)
+def package_files_held(request, tmp_path_factory):
+    """A pipeline test holds the package's data files still: the one test that edits them in place for a
+    moment (``edits_package_files``) waits for the others on the other pytest-xdist worker to end, and they
+    for it (Snakemake, planning beside the edit, would see a changed input). A test that works in place on
+    the shared test run holds it too, so that no copy is taken while its Snakemake has the directory locked
+    (a dry run locks it as well)."""
+    root = session_root(tmp_path_factory)
+    exclusive = request.node.get_closest_marker("edits_package_files") is not None
+    in_place = "test_run" in request.fixturenames and not request.node.get_closest_marker("copies_the_test_run")
+    with session_lock(root, "package_files", exclusive=exclusive):
+        with session_lock(root, "test_run_in_place") if in_place else contextlib.nullcontext():
+            yield
+
+
+def copy_test_run(wd: Path, dst: Path, **copytree):
+    """A copy of the shared test run ``wd`` (its mtimes kept), taken while no test works on it in place."""
+    with session_lock(wd.parent, "test_run_in_place"):
+        shutil.copytree(wd, dst, symlinks=True, **copytree)
+
+
 @pytest.fixture(scope="module")
 def test_run(tmp_path_factory):
-    """config/test.yaml run once, to completion, in a fresh directory."""
-    wd = tmp_path_factory.mktemp("run")
-    cfg = wd / "test.yaml"
-    shutil.copy(REPO / "config" / "test.yaml", cfg)
-    smk(wd, "--cores", "2", "--configfile", str(cfg))
-    return wd, cfg
+    """config/test.yaml run once per test session, to completion, in a fresh directory: built by the first
+    pytest-xdist worker that asks (the others wait for it), then shared. Tests work on it in place only in
+    its own group (tests/conftest.py); the ``copies_the_test_run`` group copies it."""
+    root = session_root(tmp_path_factory)
+    wd, done = root / "test_run", root / "test_run.done"
+    with session_lock(root, "test_run"):
+        if not done.exists():
+            shutil.rmtree(wd, ignore_errors=True)  # a build that failed on another worker
+            wd.mkdir()
+            shutil.copy(REPO / "config" / "test.yaml", wd / "test.yaml")
+            with session_lock(root, "package_files", exclusive=False):
+                smk(wd, "--cores", "2", "--configfile", str(wd / "test.yaml"))
+            done.touch()
+    return wd, wd / "test.yaml"
 
 
 def test_evaluate_gives_the_workflows_numbers(test_run):
@@ -310,12 +340,13 @@ def test_snakemake_report(test_run):
     assert "RD (rigid" in z.read("snakemake-report/report.html").decode()  # the category (JSON-escaped dash)
 
 
+@pytest.mark.copies_the_test_run
 def test_a_job_runs_again_by_hand_from_its_record(test_run, tmp_path):
     """Every job of the run left its call beside its log (scripts/_helpers.py); a rule's script run by hand on
     that record (``python scripts/recommend.py logs/test/recommend/all_equal.job.json``) writes the job's
     output again, the same, and logs to the terminal; without a record it says how it is called."""
     wd, _ = test_run
-    shutil.copytree(wd, tmp_path, symlinks=True, dirs_exist_ok=True)
+    copy_test_run(wd, tmp_path, dirs_exist_ok=True)
     logs = list((tmp_path / "logs" / "test").rglob("*.log"))
     assert logs and [p for p in logs if not p.with_suffix(".job.json").is_file()] == []
     out = tmp_path / "results" / "test" / "optimisation" / "all_equal.json"
@@ -409,11 +440,12 @@ def test_weight_change_reruns_no_sample_simulation(test_run):
     }
 
 
+@pytest.mark.copies_the_test_run
 def test_a_stability_margin_reruns_no_simulation_and_holds_vcr_to_it(test_run, tmp_path):
     """profiles.vcr_margin on a finished run: no simulation re-runs; the objective table holds every profile's
     v_cr to margin × speed (feasible = as before and v_cr at or above the limit)."""
     wd, _ = test_run
-    shutil.copytree(wd, tmp_path, symlinks=True, dirs_exist_ok=True)
+    copy_test_run(wd, tmp_path, dirs_exist_ok=True)
     table = tmp_path / "results" / "test" / "objectives" / "table.parquet"
     before = pd.read_parquet(table).set_index("sid")
     speed = changed_config({})["vehicle"]["speed_kmh"]
@@ -452,6 +484,7 @@ def _planned_after_edit(wd, cfg, path):
         path.write_bytes(original)
 
 
+@pytest.mark.edits_package_files
 @pytest.mark.parametrize(
     "key,rules",
     [
@@ -488,6 +521,7 @@ def test_rail_file_edit_reruns_the_geometry(tmp_path, data_dir):
     assert jobs.get("contact_table") == 11 and "profile" not in jobs and "baseline_profile" not in jobs
 
 
+@pytest.mark.copies_the_test_run
 def test_run_files_and_figures_not_kept_change_no_objective(test_run, tmp_path):
     """vehicle.keep_runs none with report.profile_figures baseline: no run file is written (each run's
     objectives are computed in its own job, rule track_run_objectives), no sample has its figures, and the
@@ -549,6 +583,7 @@ SCENARIOS = {"dry": {"weight": 3}, "wet_60E1": {"weight": 1, "rail": {"profile":
 SCENARIO_JOBS = ("contact_table_scenario", "track_run_objectives_scenario", "critical_speed_scenario", "rd_scenario")
 
 
+@pytest.mark.copies_the_test_run
 def test_scenarios_run_each_profile_in_each_and_aggregate(test_run, tmp_path):
     """config scenarios on the fixture's run: a scenario without overrides is the base's (no job of its own);
     the other runs every profile's jobs once (under results/test/scenarios/wet_60E1/); the objective table
@@ -558,7 +593,7 @@ def test_scenarios_run_each_profile_in_each_and_aggregate(test_run, tmp_path):
     simulation; a new scenario (a speed) runs only its jobs that read the speed; one scenario's new μ re-runs
     only that scenario's jobs that read μ."""
     wd, _ = test_run
-    shutil.copytree(wd, tmp_path, symlinks=True, dirs_exist_ok=True)
+    copy_test_run(wd, tmp_path, dirs_exist_ok=True)
     table = "results/test/objectives/table.parquet"
     one_case = {"weights.cases": {"all_equal": changed_config({})["weights"]["cases"]["all_equal"]}}
     per_scenario = {"wear.profiles": "none", "weights.scenario_objective": "per_scenario"}
@@ -633,6 +668,7 @@ def test_scenarios_run_each_profile_in_each_and_aggregate(test_run, tmp_path):
     assert planned(tmp_path, cfg, table) == {**{r: 11 for r in SCENARIO_JOBS[1:]}, "objective_table": 1}
 
 
+@pytest.mark.copies_the_test_run
 def test_killed_run_resumes(test_run, tmp_path):
     """kill -9 of the whole pipeline at a random moment, then the documented `make resume` (python -m
     wpfts.resume): the objective table and the recommendations equal those of the uninterrupted run (the
@@ -647,7 +683,7 @@ def test_killed_run_resumes(test_run, tmp_path):
 
     wd, cfg = test_run
     tmp_path = tmp_path / "run"
-    shutil.copytree(wd, tmp_path, symlinks=True)  # mtimes kept: the copy is as complete as the fixture's run
+    copy_test_run(wd, tmp_path)  # mtimes kept: the copy is as complete as the fixture's run
     mine = tmp_path / "test.yaml"
     assert planned(tmp_path, mine) == {}
     res = tmp_path / "results" / "test"
@@ -812,7 +848,7 @@ def _worn_copy(test_run, dst):
     """The fixture's directory (results and Snakemake's records) copied to ``dst``, without the wear loops'
     checkpoints (their files, not outputs), so that every checkpoint written there is this copy's."""
     wd, _ = test_run
-    shutil.copytree(wd, dst, symlinks=True)
+    copy_test_run(wd, dst)
     for f in dst.glob("results/test/wear/*/checkpoint.npz"):
         f.unlink()
     return dst
@@ -885,12 +921,14 @@ def fine_wear(test_run, tmp_path_factory):
     ones. The wear jobs enter the DAG behind the checkpoint `recommendations`, as in the default case."""
     ref = _worn_copy(test_run, tmp_path_factory.mktemp("fine") / "ref")
     cfg = write_config(ref.parent, **FINE_WEAR)
-    jobs = planned(ref, cfg, WEAR_TARGET)  # the threshold is the wear's only: no other job
-    assert set(jobs) == {"wear", "wear_comparison"} and jobs["wear"] >= 2
-    smk(ref, "--cores", "2", WEAR_TARGET, "--configfile", str(cfg))
+    with session_lock(session_root(tmp_path_factory), "package_files", exclusive=False):
+        jobs = planned(ref, cfg, WEAR_TARGET)  # the threshold is the wear's only: no other job
+        assert set(jobs) == {"wear", "wear_comparison"} and jobs["wear"] >= 2
+        smk(ref, "--cores", "2", WEAR_TARGET, "--configfile", str(cfg))
     return ref, cfg
 
 
+@pytest.mark.copies_the_test_run
 def test_a_run_killed_during_the_wear_resumes_every_killed_job_from_its_checkpoint(test_run, fine_wear, tmp_path):
     """kill -9 of the whole run (Snakemake and its jobs) the moment a wear job has written a step's checkpoint
     (between steps), `make resume` (python -m wpfts.resume), kill -9 again 0.2 s after a checkpoint of the
@@ -925,6 +963,7 @@ def test_a_run_killed_during_the_wear_resumes_every_killed_job_from_its_checkpoi
         assert re.search(r"going on from .*checkpoint.npz at \d+ km \(step \d+\)", log), log
 
 
+@pytest.mark.copies_the_test_run
 def test_a_run_stopped_by_sigterm_ends_within_a_wear_step_and_resumes(test_run, fine_wear, tmp_path):
     """SIGTERM to `make run`'s launcher (python -m wpfts.launch) while a wear job runs: the launcher passes it
     on to Snakemake and its jobs, the wear loops stop at their next step boundary (their logs say so, their
