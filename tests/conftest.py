@@ -39,4 +39,6 @@ def pytest_collection_modifyitems(config, items):
         r = rank(item)
         if r != 1:
             item.add_marker(pytest.mark.xdist_group(groups.get(r, item.module.__name__)))
-    items.sort(key=rank)
+    # the package-file edits first in their group, right after the shared run is built: the other worker is
+    # then in its shorter free pipeline tests, which the edits wait for
+    items.sort(key=lambda item: (rank(item), item.get_closest_marker("edits_package_files") is None))

@@ -101,15 +101,15 @@ def test_ruff(args):
 
 @pytest.fixture(autouse=True)
 def package_files_held(request, tmp_path_factory):
-    """A pipeline test holds the package's data files still: the one test that edits them in place for a
-    moment (``edits_package_files``) waits for the others on the other pytest-xdist worker to end, and they
-    for it (Snakemake, planning beside the edit, would see a changed input). A test that works in place on
-    the shared test run holds it too, so that no copy is taken while its Snakemake has the directory locked
-    (a dry run locks it as well)."""
+    """A pipeline test holds the package's data files still: the tests that edit them in place for a
+    moment (``edits_package_files``, TestDataFileEdits) wait for the others on the other pytest-xdist worker
+    to end, and they for them (Snakemake, planning beside the edit, would see a changed input). A test that
+    works in place on the shared test run holds it too, so that no copy is taken while its Snakemake has the
+    directory locked (a dry run locks it as well)."""
     root = session_root(tmp_path_factory)
-    exclusive = request.node.get_closest_marker("edits_package_files") is not None
+    editing = request.node.get_closest_marker("edits_package_files") is not None  # holds it (TestDataFileEdits)
     in_place = "test_run" in request.fixturenames and not request.node.get_closest_marker("copies_the_test_run")
-    with session_lock(root, "package_files", exclusive=exclusive):
+    with contextlib.nullcontext() if editing else session_lock(root, "package_files", exclusive=False):
         with session_lock(root, "test_run_in_place") if in_place else contextlib.nullcontext():
             yield
 
@@ -485,29 +485,39 @@ def _planned_after_edit(wd, cfg, path):
 
 
 @pytest.mark.edits_package_files
-@pytest.mark.parametrize(
-    "key,rules",
-    [
-        ("vehicle", {"track_run", "track_objectives", "critical_speed", "rd"}),
-        ("wheelset", {"rd"}),
-        ("flexible_track", {"rd"}),
-        ("oor", {"rd"}),
-    ],
-)
-def test_data_file_edit_reruns_its_rules(test_run, key, rules):
-    """Each data file a job reads is an input of its rules: editing it re-runs exactly those (on every profile)
-    and what follows from their results, never the profiles, the geometry or the track."""
-    from wpfts.flexible.oor import DEFAULT_FILE as OOR
-    from wpfts.flexible.track import DEFAULT_FILE as TRACK
-    from wpfts.flexible.wheelset import DEFAULT_FILE as WHEELSET
-    from wpfts.vehicle.parameters import DEFAULT_FILE as VEHICLE
+class TestDataFileEdits:
+    """The package's data files edited in place, one at a time, for a dry run each: no other pipeline test
+    runs meanwhile (the package-files lock held exclusively for the class, once, not per case: a case waits
+    for the other worker's running test to end)."""
 
-    path = {"vehicle": VEHICLE, "wheelset": WHEELSET, "flexible_track": TRACK, "oor": OOR}[key]
-    wd, cfg = test_run
-    jobs = _planned_after_edit(wd, cfg, Path(path))
-    sims = {"track_run", "track_objectives", "critical_speed", "rd", "contact_table", "profile", "track"}
-    assert {r for r in sims if r in jobs} == rules, jobs
-    assert all(jobs[r] == 11 for r in rules) and jobs.get("objective_table") == 1
+    @pytest.fixture(scope="class", autouse=True)
+    def alone(self, tmp_path_factory):
+        with session_lock(session_root(tmp_path_factory), "package_files", exclusive=True):
+            yield
+
+    @pytest.mark.parametrize(
+        "key,rules",
+        [
+            ("vehicle", {"track_run", "track_objectives", "critical_speed", "rd"}),
+            ("wheelset", {"rd"}),
+            ("flexible_track", {"rd"}),
+            ("oor", {"rd"}),
+        ],
+    )
+    def test_data_file_edit_reruns_its_rules(self, test_run, key, rules):
+        """Each data file a job reads is an input of its rules: editing it re-runs exactly those (on every profile)
+        and what follows from their results, never the profiles, the geometry or the track."""
+        from wpfts.flexible.oor import DEFAULT_FILE as OOR
+        from wpfts.flexible.track import DEFAULT_FILE as TRACK
+        from wpfts.flexible.wheelset import DEFAULT_FILE as WHEELSET
+        from wpfts.vehicle.parameters import DEFAULT_FILE as VEHICLE
+
+        path = {"vehicle": VEHICLE, "wheelset": WHEELSET, "flexible_track": TRACK, "oor": OOR}[key]
+        wd, cfg = test_run
+        jobs = _planned_after_edit(wd, cfg, Path(path))
+        sims = {"track_run", "track_objectives", "critical_speed", "rd", "contact_table", "profile", "track"}
+        assert {r for r in sims if r in jobs} == rules, jobs
+        assert all(jobs[r] == 11 for r in rules) and jobs.get("objective_table") == 1
 
 
 def test_rail_file_edit_reruns_the_geometry(tmp_path, data_dir):
