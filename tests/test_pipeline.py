@@ -484,16 +484,19 @@ def _planned_after_edit(wd, cfg, path):
         path.write_bytes(original)
 
 
+@pytest.fixture(scope="class")
+def package_files_alone(tmp_path_factory):
+    """The package-files lock held exclusively for a class's tests (TestDataFileEdits)."""
+    with session_lock(session_root(tmp_path_factory), "package_files", exclusive=True):
+        yield
+
+
 @pytest.mark.edits_package_files
+@pytest.mark.usefixtures("package_files_alone")
 class TestDataFileEdits:
     """The package's data files edited in place, one at a time, for a dry run each: no other pipeline test
     runs meanwhile (the package-files lock held exclusively for the class, once, not per case: a case waits
     for the other worker's running test to end)."""
-
-    @pytest.fixture(scope="class", autouse=True)
-    def alone(self, tmp_path_factory):
-        with session_lock(session_root(tmp_path_factory), "package_files", exclusive=True):
-            yield
 
     @pytest.mark.parametrize(
         "key,rules",
