@@ -40,3 +40,9 @@ def session_lock(root: Path, name: str, exclusive: bool = True):
             yield
         finally:
             fcntl.flock(f, fcntl.LOCK_UN)
+
+
+def package_files_lock(root: Path, exclusive: bool = False):
+    """The lock on the package's data files: shared by every pipeline run, exclusive for the tests that
+    edit those files in place (tests/test_pipeline.py)."""
+    return session_lock(root, "package_files", exclusive=exclusive)

@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
-from _testcfg import changed_config, session_lock, session_root
+from _testcfg import changed_config, package_files_lock, session_lock, session_root
 
 from wpfts.assess.stability import VCR_STEP_LIMIT
 from wpfts.optimise.recommend import usable_samples
@@ -109,7 +109,7 @@ def package_files_held(request, tmp_path_factory):
     root = session_root(tmp_path_factory)
     editing = request.node.get_closest_marker("edits_package_files") is not None  # holds it (TestDataFileEdits)
     in_place = "test_run" in request.fixturenames and not request.node.get_closest_marker("copies_the_test_run")
-    with contextlib.nullcontext() if editing else session_lock(root, "package_files", exclusive=False):
+    with contextlib.nullcontext() if editing else package_files_lock(root):
         with session_lock(root, "test_run_in_place") if in_place else contextlib.nullcontext():
             yield
 
@@ -132,7 +132,7 @@ def test_run(tmp_path_factory):
             shutil.rmtree(wd, ignore_errors=True)  # a build that failed on another worker
             wd.mkdir()
             shutil.copy(REPO / "config" / "test.yaml", wd / "test.yaml")
-            with session_lock(root, "package_files", exclusive=False):
+            with package_files_lock(root):
                 smk(wd, "--cores", "2", "--configfile", str(wd / "test.yaml"))
             done.touch()
     return wd, wd / "test.yaml"
@@ -487,7 +487,7 @@ def _planned_after_edit(wd, cfg, path):
 @pytest.fixture(scope="class")
 def package_files_alone(tmp_path_factory):
     """The package-files lock held exclusively for a class's tests (TestDataFileEdits)."""
-    with session_lock(session_root(tmp_path_factory), "package_files", exclusive=True):
+    with package_files_lock(session_root(tmp_path_factory), exclusive=True):
         yield
 
 
@@ -934,7 +934,7 @@ def fine_wear(test_run, tmp_path_factory):
     ones. The wear jobs enter the DAG behind the checkpoint `recommendations`, as in the default case."""
     ref = _worn_copy(test_run, tmp_path_factory.mktemp("fine") / "ref")
     cfg = write_config(ref.parent, **FINE_WEAR)
-    with session_lock(session_root(tmp_path_factory), "package_files", exclusive=False):
+    with package_files_lock(session_root(tmp_path_factory)):
         jobs = planned(ref, cfg, WEAR_TARGET)  # the threshold is the wear's only: no other job
         assert set(jobs) == {"wear", "wear_comparison"} and jobs["wear"] >= 2
         smk(ref, "--cores", "2", WEAR_TARGET, "--configfile", str(cfg))
