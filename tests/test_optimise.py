@@ -93,6 +93,23 @@ def test_batched_leave_one_out_equals_refitting_without_each_sample():
         assert np.allclose(_loo_rmse_batched(X, y, k, p, lams), [_loo_rmse(X, y, k, p, lam) for lam in lams], rtol=1e-6)
 
 
+def test_networks_fitted_together_equal_networks_fitted_one_by_one():
+    # fit_rbfs shares the leave-one-out batch between responses on the same samples: each column's network
+    # (its k, p, λ and weights) is the one fit_rbf gives it alone, its LOO error the same to round-off of the
+    # response's range (the solves of several right-hand sides round otherwise, and at λ = 1e-10 the systems
+    # amplify it: 1.5e-9 of a range of 2 here)
+    from wpfts.optimise.rbf import fit_rbfs
+
+    A = latin_hypercube_design(30, BOUNDS, seed=5)[["alpha1", "alpha2"]].to_numpy()
+    u = (A - [0.95, 0.98]) / [0.1, 0.04]
+    Y = np.column_stack([smooth(A), u[:, 0] ** 3 - u[:, 1], np.exp(-4 * ((u - 0.5) ** 2).sum(axis=1))])
+    for net, y in zip(fit_rbfs(A, Y, BOUNDS), Y.T):
+        alone = fit_rbf(A, y, BOUNDS)
+        assert (net.k, net.p, net.lam) == (alone.k, alone.p, alone.lam)
+        assert np.array_equal(net.weights, alone.weights) and net.bias == alone.bias
+        assert net.loo_rmse == pytest.approx(alone.loo_rmse, rel=0, abs=1e-8 * np.ptp(y))
+
+
 def test_rbf_needs_enough_samples():
     with pytest.raises(InputError, match="at least"):
         fit_rbf(np.full((5, 2), 1.0), np.zeros(5), BOUNDS)

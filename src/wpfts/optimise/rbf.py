@@ -60,7 +60,9 @@ def _loo_rmse_batched(X, y, k, p, lams):
     """The leave-one-out RMSE of :func:`_loo_rmse` for every λ in ``lams`` at once: all n left-out fits as
     one batch. Leaving sample i out as data and as a centre is done by zeroing its row and its column of
     the design matrix (with the ridge penalty on it, its weight is then exactly 0 and decouples), and its
-    neighbours' widths are taken from the sorted distances without it."""
+    neighbours' widths are taken from the sorted distances without it. ``y`` is one response (n,), giving
+    one RMSE per λ, or m responses (n, m) on the same samples, giving an array (len(lams), m): the design
+    matrices depend on the samples only, so the responses share their products and factorisations."""
     n = X.shape[0]
     D = cdist(X, X)
     order = np.argsort(D, axis=1, kind="stable")
@@ -78,17 +80,18 @@ def _loo_rmse_batched(X, y, k, p, lams):
     Phi[idx, :, idx] = 0.0  # column j = i
     PhiT = np.ascontiguousarray(Phi.transpose(0, 2, 1))
     G = np.matmul(PhiT, Phi)
-    h = np.matmul(PhiT, y)
+    Y = y.reshape(n, -1)
+    h = np.matmul(PhiT, Y)  # [i, j, response]
     pred_row = np.concatenate([F[idx, idx, :], np.ones((n, 1))], axis=1)  # features of x_i
     pred_row[:, :n][eye] = 0.0
-    out = []
-    for lam in lams:
+    out = np.empty((len(lams), Y.shape[1]))
+    for m, lam in enumerate(lams):
         R = lam * np.eye(n + 1)
         R[-1, -1] = 0.0
-        coef = np.linalg.solve(G + R[None], h[:, :, None])[:, :, 0]
-        err = np.einsum("ij,ij->i", pred_row, coef) - y
-        out.append(float(np.sqrt(np.mean(err**2))))
-    return out
+        coef = np.linalg.solve(G + R[None], h)
+        err = np.einsum("ij,ijr->ir", pred_row, coef) - Y
+        out[m] = np.sqrt(np.mean(err**2, axis=0))
+    return out if y.ndim == 2 else [float(e) for e in out[:, 0]]
 
 
 @dataclass(frozen=True)
@@ -117,27 +120,36 @@ class RBFNetwork:
 
 def fit_rbf(A, y, bounds) -> RBFNetwork:
     """Fit the network to samples A (n, 2) and responses y (n,), choosing (k, p, λ) by honest LOO."""
+    return fit_rbfs(A, np.asarray(y, float)[:, None], bounds)[0]
+
+
+def fit_rbfs(A, Y, bounds) -> list[RBFNetwork]:
+    """One network per column of Y (n, m) on the same samples A (n, 2), each with its own (k, p, λ) chosen by
+    honest LOO as :func:`fit_rbf` chooses it; the leave-one-out fits of all columns run as one batch."""
     A = np.atleast_2d(np.asarray(A, float))
-    y = np.asarray(y, float)
-    if A.shape[0] != y.size or A.shape[1] != 2:
+    Y = np.asarray(Y, float)
+    if Y.ndim != 2 or A.shape[0] != Y.shape[0] or A.shape[1] != 2:
         raise InputError("RBF: design points must be (n, 2) with one response each")
     if A.shape[0] < MIN_SAMPLES:
         raise InputError(f"RBF: {A.shape[0]} samples; the network needs at least {MIN_SAMPLES}")
-    if not (np.all(np.isfinite(A)) and np.all(np.isfinite(y))):
+    if not (np.all(np.isfinite(A)) and np.all(np.isfinite(Y))):
         raise InputError("RBF: NaN in the design points or responses")
     lower = np.array([bounds["alpha1"][0], bounds["alpha2"][0]], float)
     upper = np.array([bounds["alpha1"][1], bounds["alpha2"][1]], float)
     X = (A - lower) / (upper - lower)
-    best = None
+    best = [None] * Y.shape[1]
     for k, p in product(K_GRID, P_GRID):
         if p >= X.shape[0] - 1:
             continue
-        for lam, e in zip(LAMBDA_GRID, _loo_rmse_batched(X, y, k, p, LAMBDA_GRID)):
-            if best is None or e < best[0]:
-                best = (e, k, p, lam)
-    e, k, p, lam = best
-    sig, coef = _fit(X, y, k, p, lam)
-    return RBFNetwork(X, sig, coef[:-1], float(coef[-1]), lower, upper, k, p, lam, e)
+        for lam, errors in zip(LAMBDA_GRID, _loo_rmse_batched(X, Y, k, p, LAMBDA_GRID)):
+            for c, e in enumerate(errors):
+                if best[c] is None or e < best[c][0]:
+                    best[c] = (float(e), k, p, lam)
+    nets = []
+    for (e, k, p, lam), y in zip(best, Y.T):
+        sig, coef = _fit(X, y, k, p, lam)
+        nets.append(RBFNetwork(X, sig, coef[:-1], float(coef[-1]), lower, upper, k, p, lam, e))
+    return nets
 
 
 _ARRAYS = ("centres", "widths", "weights", "lower", "upper")

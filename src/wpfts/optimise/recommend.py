@@ -9,7 +9,7 @@ import pandas as pd
 import wpfts.objectives as registry
 from wpfts.errors import InputError
 from wpfts.optimise.pso import recommend
-from wpfts.optimise.rbf import MIN_SAMPLES, RBFNetwork, fit_rbf
+from wpfts.optimise.rbf import MIN_SAMPLES, RBFNetwork, fit_rbf, fit_rbfs
 from wpfts.optimise.weights import scenario_objective, weighted_objective
 from wpfts.profiles import Profile, flange_dimensions, rsft
 
@@ -52,7 +52,7 @@ def fit_surrogates(table: pd.DataFrame, bounds: dict) -> dict[str, RBFNetwork]:
     # the long-term wear objectives where every sample has them (wear_depth is NaN for a loop that ended at its
     # reprofiling, wear.stop_at_reprofiling: no weight case may name it then, inputs.check_weights)
     cols += [c for c in registry.names(paper=False) if c in t.columns and np.isfinite(t[c].to_numpy(float)).all()]
-    return {c: fit_rbf(A, t[c].to_numpy(float), bounds) for c in cols}
+    return dict(zip(cols, fit_rbfs(A, t[cols].to_numpy(float), bounds)))
 
 
 def _surrogate(t: pd.DataFrame, c: str, bounds: dict, surrogates: dict | None) -> RBFNetwork:
