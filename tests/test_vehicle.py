@@ -349,6 +349,29 @@ def test_creep_step_over_a_run_is_the_centred_one_on_a_straight_track(model, wrt
     assert "vehicle.dt_s" in creep_step_warning({**res.meta, "creep_step_p999": 1.3, "creep_step_max": 1.5})
 
 
+def test_a_run_certain_to_fail_its_creep_check_stops_there_and_is_refined_as_the_whole_run_would_be(model, wrt):
+    """The step guard's first attempt at a step its creep forces are too stiff for ends as soon as the check over
+    the run is certain to fail (:class:`wpfts.vehicle.step_guard.CreepWatch`: more samples above the limit than
+    the run's 99.9th percentile can have above it), with a lower bound of that percentile; the run the guard then
+    takes is bit for bit the one it takes after the whole run (here the limit lowered to 0.5: the centred
+    wheelsets' λ·dt is 0.70 at 1 ms, 0.35 at 0.5 ms)."""
+    from wpfts.vehicle.step_guard import CreepWatch, run_refined
+
+    def prepare(dt):
+        return Simulation(model, wrt, track_arrays(None, None, 300.0), V200, settings=RunSettings(dt=dt))
+
+    whole = prepare(1e-3).run(chunk_s=1.0)
+    sim = prepare(1e-3)
+    watch = CreepWatch(sim, 0.5)
+    part = sim.run(chunk_s=1.0, stop=watch)
+    assert part.status == "ok" and part.reason.startswith("stopped at t = 1.00 s") and part.t[-1] < 0.25 * whole.t[-1]
+    assert 0.5 < watch.bound <= whole.meta["creep_step_p999"]
+    said = []
+    res, dt, why = run_refined(prepare, 1e-3, log=said.append, run_kw={"chunk_s": 1.0}, limit=0.5)
+    assert (dt, why) == (5e-4, None) and "at least" in said[0] and "stopped at t = 1.00 s" in said[0]
+    assert np.array_equal(res.rec, prepare(5e-4).run(chunk_s=1.0).rec)
+
+
 def test_derailment_and_bad_track_are_reported(wrt):
     ws = single_wheelset()
     sim = Simulation(ws, wrt, track_arrays(None, None, 100.0), 10.0, settings=RunSettings(dt=1e-4))

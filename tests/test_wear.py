@@ -611,7 +611,7 @@ def test_a_run_that_derails_is_run_again_at_a_finer_step():
     def prepare(stable_below):  # a stand-in whose runs fail above a step
         def make(dt):
             status = "ok" if dt <= stable_below else "derailed"
-            return SimpleNamespace(run=lambda: SimpleNamespace(status=status, reason=f"at {dt}", meta={}))
+            return SimpleNamespace(run=lambda **kw: SimpleNamespace(status=status, reason=f"at {dt}", meta={}))
 
         return make
 
@@ -640,7 +640,7 @@ def test_a_run_that_derails_is_run_again_at_a_finer_step():
         def make(dt):
             if dt > limit:
                 raise StepTooLarge(f"wear.dt_s = {dt:g} s is too large")
-            return SimpleNamespace(run=lambda: SimpleNamespace(status="ok", reason=f"at {dt}", meta={}))
+            return SimpleNamespace(run=lambda **kw: SimpleNamespace(status="ok", reason=f"at {dt}", meta={}))
 
         return make
 
@@ -654,7 +654,7 @@ def test_a_run_that_derails_is_run_again_at_a_finer_step():
     def creep_rate(lam):  # runs whose creep forces damp at lam (1/s): λ·dt = lam·dt
         def make(dt):
             meta = {"creep_step_p999": lam * dt}
-            return SimpleNamespace(run=lambda: SimpleNamespace(status="ok", reason=f"at {dt}", meta=meta))
+            return SimpleNamespace(run=lambda **kw: SimpleNamespace(status="ok", reason=f"at {dt}", meta=meta))
 
         return make
 

@@ -415,6 +415,7 @@ class Simulation:
         n_total = int(np.floor(T / st_.dt))
         nrec = self.record_size
         rec = np.zeros((n_total // rec_every + 2, nrec))
+        self.planned_records = rec.shape[0]  # at least the samples the whole run records (a stop callback's bound)
         chunk = max(rec_every, int(round(chunk_s / st_.dt)) // rec_every * rec_every)
         done, j, status, reason = 0, 0, K.OK, "completed"
         self.compile_s = self._warm_up(rec)

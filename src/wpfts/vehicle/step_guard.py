@@ -14,11 +14,42 @@ from __future__ import annotations
 import numpy as np
 
 from wpfts.errors import StepTooLarge
-from wpfts.vehicle.step_limit import STEP_LIMIT
+from wpfts.vehicle.step_limit import CREEP_STEP_QUANTILE, STEP_LIMIT, creep_steps
 
 #: the finest step a run is refined to when it derails, diverges or is suspect (:func:`run_refined`; the step
 #: tight curves with flange contact need with the default creep law, docs/model.md §15)
 FINEST_STEP_S = 1.25e-4
+
+
+class CreepWatch:
+    """A run's ``stop`` callback (:meth:`wpfts.vehicle.simulate.Simulation.run`) that ends the run of ``sim`` as
+    soon as its creep check is certain to fail: once more samples are above ``limit`` than the 99.9th
+    percentile of the whole run (``creep_step_p999``, at most ``sim.planned_records`` samples) can have above
+    its value, that percentile is above ``limit`` whatever the rest of the run does. ``bound`` is then a lower
+    bound of it; ``then`` (another stop callback, or None) is asked first."""
+
+    def __init__(self, sim, limit: float, then=None):
+        self.sim, self.limit, self.then = sim, limit, then
+        self.done, self.above, self.bound = 0, [], None
+
+    def __call__(self, res):
+        if self.then is not None and (why := self.then(res)):
+            return why
+        s = creep_steps(res, self.sim.model, self.sim.wrt, self.sim.settings, start=self.done)
+        self.done = res.rec.shape[0]
+        self.above.append(s[s > self.limit])
+        # the percentile's sample (numpy's linear rule) is the m-th largest of n, and m grows with n: at the
+        # bound of n the m-th largest sample so far is at most the whole run's
+        n = self.sim.planned_records
+        m = n - int(np.floor((n - 1) * CREEP_STEP_QUANTILE))
+        above = np.concatenate(self.above)
+        if above.size < m:
+            return None
+        self.bound = float(np.partition(above, above.size - m)[above.size - m])
+        return (
+            f"stopped at t = {res.t[-1]:.2f} s: the creep forces' λ·dt already exceeds {self.limit:g} at {above.size}"
+            f" samples, more than 0.1 % of the run's {n}"
+        )
 
 
 def run_refined(
@@ -43,20 +74,34 @@ def run_refined(
     * the creep forces' λ·dt over the run, from the patches it had, is above ``limit`` (1) for more than
       0.1 % of its samples (``creep_step_p999``, :mod:`wpfts.vehicle.step_limit`; a worn flank in flange
       contact: R3 of docs/model.md §18 at 3000 km ran at 1 ms with 2.71 and wore its flange 14 % slower than at
-      0.25 ms): again at the step that brings it to 1 (halved as often as needed), taken as it is.
+      0.25 ms): again at the step that brings it to 1 (halved as often as needed), taken as it is. A run that
+      would be refined then ends as soon as that is certain (:class:`CreepWatch`, a ``stop`` callback put before
+      any in ``run_kw``); its lower bound of the figure sets the next step.
 
     Returns (run result, the step it took, the doubt of that run: None, or the reason that held at the finest
     step); a step still refused at ``finest`` raises its :class:`StepTooLarge`."""
 
-    def attempt(dt):
-        """(run or refusal, reason to doubt it or None, the factor the next step divides by, margin needed)"""
+    def attempt(dt, refined_on_doubt=True):
+        """(run or refusal, reason to doubt it or None, the factor the next step divides by, margin needed); a
+        run that is to be refined where in doubt (and can be) stops as soon as its creep check is certain to fail
+        (:class:`CreepWatch`): only a run that is taken must run to its end"""
+        watch = None
         try:
             job = prepare(dt)
-            res = job() if callable(job) else job.run(**(run_kw or {}))
+            if callable(job):
+                res = job()
+            else:
+                kw = dict(run_kw or {})
+                if refined_on_doubt and finer(dt, 2.0) is not None:
+                    kw["stop"] = watch = CreepWatch(job, limit, kw.get("stop"))
+                res = job.run(**kw)
         except StepTooLarge as e:
             return e, f"refused ({e})", 2.0, True
         if res.status in ("derailed", "diverged"):
             return res, f"{res.status} ({res.reason})", 2.0, True
+        if watch is not None and watch.bound is not None:
+            why = f"the creep forces' λ·dt is at least {watch.bound:.2f} over 0.1 % of the run ({res.reason})"
+            return res, why, 2.0 ** np.ceil(np.log2(watch.bound / limit)), False
         if res.status not in finished:
             return res, None, 2.0, False
         creep = res.meta.get("creep_step_p999", 0.0)
@@ -77,7 +122,7 @@ def run_refined(
             if margin and dt / 2 >= finest * (1 - 1e-9):  # a step that only just passes: once more at half of it
                 log(f"the run at {dt:g} s passes; taken at {dt / 2:g} s")
                 dt /= 2
-                res, why, _, _ = attempt(dt)
+                res, why, _, _ = attempt(dt, refined_on_doubt=False)
             break
         factor, margin = next_factor, next_margin
     if isinstance(res, StepTooLarge):

@@ -78,18 +78,19 @@ def creep_rate_coefficient(model, wrt, settings) -> float:
     return float(C[0])
 
 
-def creep_steps(res, model, wrt, settings) -> np.ndarray:
-    """λ·dt of the fastest creep-force damping at each recorded sample of the run ``res`` (a ``RunResult``):
-    from the patches' own semi-axes (their loads as the run had them), their rolling radii and arms taken from
-    the contact table at the nearest tabulated position to each wheelset's lateral displacement. The samples
-    are the record's (``vehicle.output_hz``), not every step: a statistic over many samples (the 99.9th
-    percentile) is what the run's check uses."""
-    if res.rec.shape[0] == 0:
+def creep_steps(res, model, wrt, settings, start: int = 0) -> np.ndarray:
+    """λ·dt of the fastest creep-force damping at each recorded sample of the run ``res`` (a ``RunResult``)
+    from sample ``start`` on: from the patches' own semi-axes (their loads as the run had them), their rolling
+    radii and arms taken from the contact table at the nearest tabulated position to each wheelset's lateral
+    displacement. The samples are the record's (``vehicle.output_hz``), not every step: a statistic over many
+    samples (the 99.9th percentile) is what the run's check uses."""
+    if res.rec.shape[0] <= start:
         return np.zeros(0)
-    a, b = np.ascontiguousarray(res.contact("a")), np.ascontiguousarray(res.contact("b"))
-    at = np.clip(np.rint((res.y_rel - wrt.y0) / (wrt.y[1] - wrt.y[0])), 0, wrt.y.size - 1).astype(np.int64)
+    a, b = np.ascontiguousarray(res.contact("a")[start:]), np.ascontiguousarray(res.contact("b")[start:])
+    y_rel = res.y_rel[start:]
+    at = np.clip(np.rint((y_rel - wrt.y0) / (wrt.y[1] - wrt.y[0])), 0, wrt.y.size - 1).astype(np.int64)
     C = _creep_rates(a, b, at, wrt.ctab, *_wheelset_inertia(model), settings.G, settings.nu, TABLE)
-    return C / np.maximum(res.V, 1e-9) * settings.dt
+    return C / np.maximum(res.V[start:], 1e-9) * settings.dt
 
 
 #: the largest λ·dt of the creep forces a run is to have: before it at the centred position (a run is refused
