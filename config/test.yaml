@@ -45,7 +45,7 @@ rd:                           # rigid-flexible model: wheel out-of-roundness gro
   revolutions: 3              # wheel revolutions over which the wear is integrated (the paper: 10; shorter for CI)
   settle_m: 4.0               # distance run first (not counted), from the static state
   oor_ramp_m: 2.0             # the out-of-roundness fades in over this distance (within settle_m)
-  dt_s: 8.0e-5                # fixed RK4 step, s (4e-5 changes RD by 0.13 %)
+  dt_s: 1.6e-4                # fixed RK4 step, s: RD within 0.25 % of 4e-5 s (docs/model.md §17)
   wheelset_f_max_hz: 1280.0   # wheelset modes kept (the paper: below 1280 Hz)
   track_f_max_hz: 600.0       # track modes kept (the paper: below 600 Hz)
   wheelset_damping_ratio: 0.01  # modal damping of the wheelset's elastic modes

@@ -72,6 +72,7 @@ def cpu() -> str:
 def cfg():
     cfg = load_config(ROOT / "config" / "config.yaml")  # the paper's case, the schema's defaults filled in
     cfg["vehicle"]["dt_s"] = 5e-4  # the step the golden values were recorded at (the default was 0.5 ms then)
+    cfg["rd"]["dt_s"] = 8e-5  # ... and the rigid-flexible run's (the default was 8e-5 s then)
     return cfg
 
 

@@ -44,6 +44,10 @@ def patch_field(rec: np.ndarray, nw: int, j: int) -> np.ndarray:
     return rec[:, o : o + nw * 4 * K.NR_F].reshape(-1, nw, 2, 2, K.NR_F)[..., j]
 
 
+#: RK4's stability limit on the imaginary axis, ω·dt: an undamped mode of ω (rad/s) needs dt below it / ω
+RK4_IMAGINARY_LIMIT = 2.0 * np.sqrt(2.0)
+
+
 @dataclass
 class RDSettings:
     """Settings of the rigid–flexible run (config section ``rd``; SI here)."""
@@ -52,7 +56,7 @@ class RDSettings:
     revolutions: float = 10.0
     settle_m: float = 4.0
     oor_ramp_m: float = 2.0
-    dt: float = 8e-5
+    dt: float = 1.6e-4
     wheelset_f_max: float = 1280.0
     track_f_max: float = 600.0
     wheelset_damping: float = 0.01
@@ -89,8 +93,11 @@ class RDSettings:
             bad.append(f"revolutions {self.revolutions!r} (0 … 100)")
         if not (self.settle_m >= 0 and 0 <= self.oor_ramp_m <= self.settle_m):
             bad.append(f"settle_m {self.settle_m!r} / oor_ramp_m {self.oor_ramp_m!r} (0 <= ramp <= settle)")
-        if not (1e-6 <= self.dt <= 1e-4):
-            bad.append(f"dt_s {self.dt!r} (1e-6 … 1e-4 s: the modes reach {self.wheelset_f_max:g} Hz)")
+        if not (1e-6 <= self.dt <= RK4_IMAGINARY_LIMIT / (2 * np.pi * self.wheelset_f_max)):
+            bad.append(
+                f"dt_s {self.dt!r} (1e-6 s … RK4's stability limit 2√2/ω of the highest wheelset mode kept, "
+                f"{RK4_IMAGINARY_LIMIT / (2 * np.pi * self.wheelset_f_max):.3g} s at {self.wheelset_f_max:g} Hz)"
+            )
         if not (self.wheelset_f_max > 0 and self.track_f_max > 0):
             bad.append("mode cut-offs must be > 0")
         if not (0 <= self.wheelset_damping < 1 and self.contact_damping >= 0):

@@ -132,7 +132,7 @@ properties:
       revolutions: {type: number, exclusiveMinimum: 0, maximum: 100, default: 10}
       settle_m: {type: number, minimum: 0, default: 4.0}
       oor_ramp_m: {type: number, minimum: 0, default: 2.0}
-      dt_s: {type: number, minimum: 1.0e-6, maximum: 1.0e-4, default: 8.0e-5}
+      dt_s: {type: number, minimum: 1.0e-6, maximum: 1.0e-3, default: 1.6e-4}
       wheelset_f_max_hz: {type: number, exclusiveMinimum: 0, default: 1280.0}
       track_f_max_hz: {type: number, exclusiveMinimum: 0, default: 600.0}
       wheelset_damping_ratio: {type: number, minimum: 0, exclusiveMaximum: 1, default: 0.01}
