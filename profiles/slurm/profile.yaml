@@ -49,7 +49,7 @@ set-resources:
   rd: {runtime: 10, mem_mb: 1500}                # rigid-flexible run: 5-15 s (track modes, 10 revolutions)
   rd_nofig: {runtime: 10, mem_mb: 1500}
   objective_table: {runtime: 5, mem_mb: 1000}
-  surrogates: {runtime: 10, mem_mb: 1000}        # one RBF fit (batched leave-one-out) per objective and dimension: ~15 s
+  surrogates: {runtime: 10, mem_mb: 1000}        # the RBF fits (one batched leave-one-out for all objectives): ~2 s
   recommend: {runtime: 10, mem_mb: 1000}         # the weighted objective's RBF fit and PSO: a few s
   recommendations: {runtime: 5, mem_mb: 500}
   recommended_profile: {runtime: 5, mem_mb: 500}

@@ -46,10 +46,11 @@ TARGETS = (
 )
 #: up to the contact geometry (the resume test)
 GEOMETRY = "results/test/geometry/conicity.csv"
-#: samples of the cluster runs: enough for the grouping (several per-sample jobs in one submission) and for a
-#: damaged one among healthy ones; the targets stop before the surrogate, which needs the test config's 10.
-#: Each run is then 4 profiles instead of 11 (the cluster tests were 18 of CI's 47 minutes)
-SAMPLES = 3
+#: samples of the cluster runs: enough for the grouping (several per-sample jobs in one submission: the samples'
+#: profiles and contact tables) and for a damaged one beside a healthy one (and the baseline); the targets stop
+#: before the surrogate, which needs the test config's 10. Each run is then 3 profiles instead of 11 (the cluster
+#: tests were 18 of CI's 47 minutes; 4 profiles until 2026-12-25: 6.6 min)
+SAMPLES = 2
 
 
 def smk(workdir, *args, env=None, slurm=True):
@@ -123,7 +124,7 @@ def test_failed_job_then_resume(tmp_path):
         slurm=False,
     )
     assert rc == 0, out
-    bad = wd / "results" / "test" / "profiles" / "s2.csv"
+    bad = wd / "results" / "test" / "profiles" / f"s{SAMPLES - 1}.csv"
     bad.write_text("y_mm,z_mm\n0,0\n1,1\n")
     # one sample per group job here: a failing job takes down only its own group, whose other samples would
     # be redone (cheap ones, by design of the grouping in profiles/slurm)
@@ -132,10 +133,10 @@ def test_failed_job_then_resume(tmp_path):
     assert "contact_table" in out and "Error" in out
     geo = wd / "results" / "test" / "geometry"
     done = {p.name: p.stat().st_mtime for p in geo.glob("s*.h5")}
-    assert set(done) == {f"s{k}.h5" for k in range(SAMPLES) if k != 2}  # keep-going: the other samples finished
+    assert set(done) == {f"s{k}.h5" for k in range(SAMPLES - 1)}  # keep-going: the other samples finished
     # repair (remove the damaged file) and run again: only the missing sample and the summaries are redone
     bad.unlink()
     rc, out, n = smk(wd, GEOMETRY, "--group-components", "sample=1")
     assert rc == 0, out
     assert {p.name: p.stat().st_mtime for p in geo.glob("s*.h5") if p.name in done} == done
-    assert (geo / "s2.h5").is_file() and (wd / "results" / "test" / "geometry" / "conicity.csv").is_file()
+    assert (geo / f"s{SAMPLES - 1}.h5").is_file() and (wd / "results" / "test" / "geometry" / "conicity.csv").is_file()
