@@ -31,6 +31,9 @@ BIN = Path(sys.executable).parent
 #: targets up to the contact geometry (profiles, summary, tables, conicity): for the rerun tests that do not
 #: need the vehicle runs
 GEOMETRY = ("results/test/profiles/summary.csv", "results/test/geometry/conicity.csv")
+#: the design of the tests that run the geometry for themselves and count its jobs: three samples show which
+#: jobs a change re-runs as ten do (the surrogate's ten are needed only by targets beyond the objective table)
+FEW_SAMPLES = {"design.samples": 3}
 #: the optimisation's jobs when the objective table changes (7 weight cases; the recommended profiles' own
 #: jobs come after the checkpoint, so a dry run does not list them)
 # wear_comparison takes the recommendations after the checkpoint, as the report does
@@ -526,12 +529,12 @@ class TestDataFileEdits:
 def test_rail_file_edit_reruns_the_geometry(tmp_path, data_dir):
     rail = tmp_path / "my_rail.prr"
     shutil.copy(data_dir / "MBench_UIC60_v3.prr", rail)
-    cfg = write_config(tmp_path, **{"rail.profile": str(rail)})
+    cfg = write_config(tmp_path, **{"rail.profile": str(rail), **FEW_SAMPLES})
     smk(tmp_path, "--cores", "2", *GEOMETRY, "--configfile", str(cfg))
     assert planned(tmp_path, cfg, *GEOMETRY) == {}
     rail.write_text(rail.read_text() + "! edited\n")  # a comment line: new content, the same rail
     jobs = planned(tmp_path, cfg, *GEOMETRY)
-    assert jobs.get("contact_table") == 11 and "profile" not in jobs and "baseline_profile" not in jobs
+    assert jobs.get("contact_table") == 4 and "profile" not in jobs and "baseline_profile" not in jobs
 
 
 @pytest.mark.copies_the_test_run
@@ -751,7 +754,7 @@ def test_touch_without_change_reruns_nothing(test_run):
 def test_baseline_content_change_reruns_profiles(tmp_path):
     base = tmp_path / "my_wheel.csv"
     write_profile(s1002(1e-4), base)
-    cfg = write_config(tmp_path, **{"baseline.profile": str(base)})
+    cfg = write_config(tmp_path, **{"baseline.profile": str(base), **FEW_SAMPLES})
     smk(tmp_path, "--cores", "2", *GEOMETRY, "--configfile", str(cfg))
     assert planned(tmp_path, cfg, *GEOMETRY) == {}
     base.touch()  # same content, newer time: checksums say nothing changed
@@ -760,8 +763,8 @@ def test_baseline_content_change_reruns_profiles(tmp_path):
     changed = type(p)(p.y, p.z * 1.001, p.name, "test: S1002 heights scaled by 1.001")
     write_profile(changed, base)
     jobs = planned(tmp_path, cfg, *GEOMETRY)
-    assert jobs.get("baseline_profile") == 1 and jobs.get("profile") == 10 and jobs.get("profile_summary") == 1
-    assert jobs.get("contact_table") == 11 and "design" not in jobs
+    assert jobs.get("baseline_profile") == 1 and jobs.get("profile") == 3 and jobs.get("profile_summary") == 1
+    assert jobs.get("contact_table") == 4 and "design" not in jobs
 
 
 def test_measured_whl_baseline_to_the_objective_table(tmp_path):
@@ -789,7 +792,7 @@ def test_one_design_row_reruns_one_sample(tmp_path):
 
 
 def test_interrupted_run_continues(tmp_path):
-    cfg = write_config(tmp_path)
+    cfg = write_config(tmp_path, **FEW_SAMPLES)
     smk(
         tmp_path,
         "results/test/profiles/s0.csv",
@@ -800,7 +803,7 @@ def test_interrupted_run_continues(tmp_path):
         str(cfg),
     )
     jobs = planned(tmp_path, cfg, *GEOMETRY)
-    assert jobs.get("profile") == 8  # s2 … s9 only
+    assert jobs.get("profile") == 1  # s2 only
     smk(tmp_path, "--cores", "2", *GEOMETRY, "--configfile", str(cfg))
     assert planned(tmp_path, cfg, *GEOMETRY) == {}
 
