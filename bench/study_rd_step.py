@@ -4,14 +4,13 @@ the integration's wall time alongside.
 
     .venv/bin/python bench/study_rd_step.py [dt_s ...] [profile ...]   # default: 8e-5 1e-4 1.25e-4 1.6e-4, all
 
-Steps above `RDSettings.check`'s bound are run with the bound lifted for the study only.
+Every step studied is inside `RDSettings.check`'s bound (RK4's stability limit for the highest wheelset mode kept,
+3.5e-4 s at 1280 Hz).
 """
 
 import sys
-from dataclasses import replace
 
 from wpfts.config import load as load_config
-from wpfts.flexible import coupled
 from wpfts.flexible.run import prepare_rd_run, rd_row
 from wpfts.geometry.layout import track_params
 from wpfts.profiles import wheel_profile
@@ -24,19 +23,8 @@ COLUMNS = ("RD", "wear_mean_nm")
 
 
 def rd_at(wheel, cfg, tp, dt):
-    check = coupled.RDSettings.check
-
-    def lifted(self):  # the study runs steps above the settings' bound: checked at the bound instead
-        check(replace(self, dt=min(self.dt, 1e-4)))
-        return self
-
-    coupled.RDSettings.check = lifted
-    try:
-        rf = prepare_rd_run(wheel, tp, cfg["contact"], cfg["vehicle"], cfg["geometry"], {**cfg["rd"], "dt_s": dt})
-        row, _, _ = rd_row(rf)
-    finally:
-        coupled.RDSettings.check = check
-    return row
+    rf = prepare_rd_run(wheel, tp, cfg["contact"], cfg["vehicle"], cfg["geometry"], {**cfg["rd"], "dt_s": dt})
+    return rd_row(rf)[0]
 
 
 def main(steps, names=None):

@@ -93,10 +93,11 @@ class RDSettings:
             bad.append(f"revolutions {self.revolutions!r} (0 … 100)")
         if not (self.settle_m >= 0 and 0 <= self.oor_ramp_m <= self.settle_m):
             bad.append(f"settle_m {self.settle_m!r} / oor_ramp_m {self.oor_ramp_m!r} (0 <= ramp <= settle)")
-        if not (1e-6 <= self.dt <= RK4_IMAGINARY_LIMIT / (2 * np.pi * self.wheelset_f_max)):
+        dt_max = RK4_IMAGINARY_LIMIT / (2 * np.pi * self.wheelset_f_max)
+        if not (1e-6 <= self.dt <= dt_max):
             bad.append(
                 f"dt_s {self.dt!r} (1e-6 s … RK4's stability limit 2√2/ω of the highest wheelset mode kept, "
-                f"{RK4_IMAGINARY_LIMIT / (2 * np.pi * self.wheelset_f_max):.3g} s at {self.wheelset_f_max:g} Hz)"
+                f"{dt_max:.3g} s at {self.wheelset_f_max:g} Hz)"
             )
         if not (self.wheelset_f_max > 0 and self.track_f_max > 0):
             bad.append("mode cut-offs must be > 0")

@@ -61,7 +61,7 @@ def _loo_rmse_batched(X, y, k, p, lams):
     one batch. Leaving sample i out as data and as a centre is done by zeroing its row and its column of
     the design matrix (with the ridge penalty on it, its weight is then exactly 0 and decouples), and its
     neighbours' widths are taken from the sorted distances without it. ``y`` is one response (n,), giving
-    one RMSE per λ, or m responses (n, m) on the same samples, giving an array (len(lams), m): the design
+    an array of one RMSE per λ, or m responses (n, m) on the same samples, giving (len(lams), m): the design
     matrices depend on the samples only, so the responses share their products and factorisations."""
     n = X.shape[0]
     D = cdist(X, X)
@@ -91,7 +91,7 @@ def _loo_rmse_batched(X, y, k, p, lams):
         coef = np.linalg.solve(G + R[None], h)
         err = np.einsum("ij,ijr->ir", pred_row, coef) - Y
         out[m] = np.sqrt(np.mean(err**2, axis=0))
-    return out if y.ndim == 2 else [float(e) for e in out[:, 0]]
+    return out if y.ndim == 2 else out[:, 0]
 
 
 @dataclass(frozen=True)
