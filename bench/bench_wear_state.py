@@ -1,9 +1,10 @@
 """What one state of the wear loop costs (issue 47 item 3): S1002 on the paper's track, the loop's own runs (1 ms,
 100 Hz), ``N`` states of 250 km each from new (the run, its wear, the smoothing, the update, the measures), on
-the whole track and on shortened ones (``wear.track_share``). Prints the median, min and max of the states'
-wall times (the first state, which compiles, left out) per share.
+the whole track and on shortened ones (``wear.track_share``), each state's step worn in sub-steps of ``--substep``
+km if given (``wear.substep_km``: the run replayed on the profile as it wears). Prints the median, min and max of
+the states' wall times (the first state, which compiles, left out) per share.
 
-    .venv/bin/python bench/bench_wear_state.py [--states 6] [--share 1 0.3333333333]
+    .venv/bin/python bench/bench_wear_state.py [--states 6] [--share 1 0.3333333333] [--substep 62.5]
 """
 
 import argparse
@@ -16,10 +17,11 @@ from wpfts.cli import configured_inputs
 from wpfts.wear.run import wear_of_config
 
 
-def state_walls(share: float, states: int) -> list[float]:
+def state_walls(share: float, states: int, substep: float | None = None) -> list[float]:
     cfg, wheel, irr, vehicle = configured_inputs(types.SimpleNamespace(config=None, wheel="S1002", rail="60E2"))
     km = 250.0 * states
     wear = {**cfg["wear"], "track_share": share, "max_step_km": 250.0, "total_km": km, "save_km": [km]}
+    wear["substep_km"] = substep
     with tempfile.TemporaryDirectory() as tmp:
         summary = wear_of_config(
             wheel, Path(tmp), cfg, irregularities=irr, vehicle=vehicle, wear=wear, log=lambda m: None
@@ -35,11 +37,12 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--states", type=int, default=6)
     ap.add_argument("--share", nargs="+", type=float, default=[1.0, 0.3333333333])
+    ap.add_argument("--substep", type=float, default=None, help="wear.substep_km (default: none)")
     a = ap.parse_args()
     for share in a.share:
-        w = state_walls(share, a.states)
+        w = state_walls(share, a.states, a.substep)
         print(
-            f"track_share {share:.3g}: a state {statistics.median(w):.2f} s median "
+            f"track_share {share:.3g}, substep_km {a.substep}: a state {statistics.median(w):.2f} s median "
             f"(min {min(w):.2f}, max {max(w):.2f}; {len(w)} states)",
             flush=True,
         )

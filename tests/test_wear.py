@@ -1082,6 +1082,90 @@ def test_each_segments_draw_wears_exactly_its_segment(per_state_track):
         WearSettings(realisations="per_segment", max_step_km=250.0, step_tolerance_mm=0.01)
 
 
+def _test_track_run(cfg, profile, wear=None):
+    """The test track's simulation of ``profile`` as the loop makes it (its step and sampling)."""
+    tc = cfg["track"]
+    layout = design_layout(tc["curves"], tc["straight_m"], tc["transitions"], tc["directions"])
+    irr, _ = configured_irregularities(tc["irregularities"], layout.length, cfg["seeds"]["irregularities"])
+    from wpfts.wear.run import loop_vehicle
+
+    veh = loop_vehicle(cfg["vehicle"], cfg["wear"] if wear is None else wear)
+    return prepare_track_run(profile, track_params(cfg), tc, irr, cfg["contact"], veh, cfg["geometry"])
+
+
+def test_a_run_replayed_on_its_own_profile_is_the_run_and_on_an_evenly_worn_one_wears_the_same(short_track):
+    """wpfts.vehicle.replay: a run's recorded states evaluated on another profile's contact table, each wheel
+    settled onto its rail with the run's vertical load. On the run's own profile every wheel's shift is zero:
+    the replay is the run, bit for bit. On S1002 worn 0.2 mm all round (the contact geometry the same, the
+    radius smaller) the patches are the run's (measured: normal forces 6e-6, contact positions 5e-5, semi-axes
+    3.5e-4 of their RMS; the creepages 0.7 %, through the wheelset's rolling kept against a smaller radius) and so
+    is the wear (measured 0.17 % in worn area); on a profile worn in a band each wheel carries the run's load."""
+    from wpfts.vehicle.replay import Q_TOLERANCE, replay_run
+
+    cfg, _ = short_track
+    wheel = wheel_profile("S1002", 1e-4)
+    res = _test_track_run(cfg, wheel).run()
+    same = replay_run(res, _test_track_run(cfg, wheel))
+    assert np.array_equal(same.rec, res.rec) and same.meta["replayed"]["iterations"] == 0
+    even = Profile(wheel.y, wheel.z - 2e-4, "even", "S1002 worn 0.2 mm all round")
+    rp = replay_run(res, _test_track_run(cfg, even))
+    for key, tol in (("N", 1e-4), ("s_wheel", 1e-3), ("a", 2e-3), ("b", 2e-3), ("xi", 0.02), ("spin", 0.01)):
+        a, b = res.contact(key), rp.contact(key)
+        assert np.abs(a - b).max() < tol * np.sqrt((a * a).mean()), key
+    s = WearSettings()
+    r = [smoothed_rate(A.run_wear(x.stored(), p, s.law, 0.3, 0.46), s)[0] for x, p in ((res, wheel), (rp, even))]
+    assert r[1].sum() == pytest.approx(r[0].sum(), rel=5e-3) and r[1].max() == pytest.approx(r[0].max(), rel=5e-3)
+    rw = A.run_wear(res.stored(), wheel, s.law, 0.3, 0.46)
+    from wpfts.wear.evolution import _worn
+
+    band, inc = _worn(wheel, rw.sigma, smoothed_rate(rw, s)[0], 2000.0, wheel, 0.0)
+    assert inc.max() > 5e-5  # a band of tenths of a millimetre
+    rb = replay_run(res, _test_track_run(cfg, band))
+    q0 = _test_track_run(cfg, band).model.wheel_load
+    loads = [x.contact("Q").sum(axis=3) for x in (res, rb)]
+    assert np.abs(loads[1] - loads[0]).max() <= Q_TOLERANCE * q0 * (1 + 1e-9)
+    assert not np.allclose(rb.contact("s_wheel"), res.contact("s_wheel"), rtol=0, atol=1e-5)  # the patches moved
+
+
+def test_a_step_in_substeps_wears_each_at_the_rate_of_the_states_run_replayed_on_it(short_track):
+    """wear.substep_km: the first sub-step at the state's rate, the next at the rate of the state's run replayed
+    on the profile worn so far (taken by hand here, to rounding); a sub-step as long as the step is the loop
+    without sub-steps, bit for bit; refused where a step is tried first."""
+    from wpfts.vehicle.replay import replay_run
+    from wpfts.wear.evolution import _worn
+
+    cfg, simulate = short_track
+    wheel = wheel_profile("S1002", 1e-4)
+    quiet = {"r0": 0.46, "mu": 0.3, "log": lambda m: None}
+    replayed = []
+
+    def replay(res, profile, state):
+        replayed.append(state)
+        return replay_run(res, _test_track_run(cfg, profile, {**cfg["wear"], "dt_s": None}))
+
+    def loop(substep_km):
+        s = WearSettings(total_km=1000.0, save_km=(1000.0,), max_step_km=1000.0, substep_km=substep_km)
+        return wear_evolution(wheel, simulate, _measure, s, replay=replay, **quiet)
+
+    whole, one = loop(None), loop(1000.0)
+    assert replayed == [] and np.array_equal(whole.depth, one.depth)
+    assert [r["step_substeps"] for r in one.rows[:-1]] == [1]
+    two = loop(500.0)
+    assert replayed == [0] and two.rows[0]["step_substeps"] == 2
+    s = WearSettings()
+    res = simulate(wheel, 0)
+    rw = A.run_wear(res.stored(), wheel, s.law, 0.3, 0.46, every=int(round(res.fs / s.sample_hz)))
+    rate = smoothed_rate(rw, s)[0]
+    half, inc1 = _worn(wheel, rw.sigma, rate, 500.0, wheel, 0.0)
+    rp = replay_run(res, _test_track_run(cfg, half, {**cfg["wear"], "dt_s": None}))
+    rw2 = A.run_wear(rp.stored(), half, s.law, 0.3, 0.46, every=int(round(res.fs / s.sample_hz)))
+    _, inc2 = _worn(half, rw.sigma, smoothed_rate(rw2, s)[0], 500.0, wheel, 500.0)
+    assert np.allclose(two.depth, inc1 + inc2, rtol=1e-12, atol=1e-18)
+    assert not np.allclose(two.depth, whole.depth, rtol=1e-3, atol=0)
+    with pytest.raises(InputError, match="substep_km"):
+        WearSettings(substep_km=100.0, step_tolerance_mm=0.01)
+
+
 def test_heuns_step_wears_the_mean_of_the_states_and_the_predictors_rate(short_track):
     """wear.step_scheme: heun: the first step's worn area is the step times the mean of the state's worn-area
     rate and that of the run on the explicit step's worn profile (the predictor: the explicit loop under error

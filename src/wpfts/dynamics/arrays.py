@@ -22,5 +22,7 @@ TrackTable = namedtuple("TrackTable", "table ds")
 #: the elastic wheel–rail contact: ``table[ny, side (0 right, 1 left), slot, NCT]`` per lateral displacement
 #: (uniform from ``y0``, step ``dy``), at zero roll relative to the rails (CT_GAP: the patch's rigid height,
 #: + down, relative to the centred wheelset's); ``damping``: the Hunt–Crossley factor α (s/m) of the normal
-#: force N = K_H δ^1.5 (1 + α δ̇)
-ContactTable = namedtuple("ContactTable", "table y0 dy damping")
+#: force N = K_H δ^1.5 (1 + α δ̇); ``shift[2 nw]``: a height (m, + down) added to each wheel's (wheelset k's right
+#: wheel at 2k, its left at 2k + 1) in its penetration: zero in a simulation, where a replay of recorded motions
+#: on another profile sets each wheel back onto its rail (:mod:`wpfts.vehicle.replay`)
+ContactTable = namedtuple("ContactTable", "table y0 dy damping shift")

@@ -92,11 +92,12 @@ def _contacts(x, V, s, model, work, rec, record):
         yd, zd, phd, ps = x[nbq + ib], x[nbq + ib + 1], x[nbq + ib + 2], x[ib + 4]
         for side in range(2):
             sg_ = 1.0 if side == 0 else -1.0
+            Dzw = Dz + contact.shift[2 * k + side]  # the wheel's height: the wheelset's (a replay's shift)
             for slot in range(2):
                 if not slot_present(ctab, i, side, slot):
                     continue
                 gap, gaps, arm, r, cg, sn = patch_geometry(ctab, i, tt, side, slot, contact.dy)
-                delta = cg * (Dz + sg_ * arm * Dp - gap) - sg_ * sn * r * Dp
+                delta = cg * (Dzw + sg_ * arm * Dp - gap) - sg_ * sn * r * Dp
                 if delta <= 0.0:
                     continue
                 deltad = cg * (Dzd + sg_ * arm * Dpd - gaps * yreld) - sg_ * sn * r * Dpd

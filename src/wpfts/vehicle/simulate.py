@@ -310,7 +310,7 @@ class Simulation:
         self.arrays = RigidModel(
             VehicleArrays(self.bodies, model.ws, model.eli, model.elf, model.rof, model.bump, model.floor),
             TrackTable(track.table, track.ds),
-            ContactTable(wrt.ctab, wrt.y0, wrt.dy, alpha),
+            ContactTable(wrt.ctab, wrt.y0, wrt.dy, alpha, np.zeros(2 * model.nw)),
             self.law,
             self.par,
         )

@@ -102,6 +102,9 @@ class WearSettings:
     step_tolerance_mm: float | None = None
     #: the longest step, km (None: no bound)
     max_step_km: float | None = None
+    #: the longest sub-step within a step, km (None: none): the sub-steps after the first take the rate of the
+    #: state's run replayed on the profile as worn so far (:mod:`wpfts.vehicle.replay`)
+    substep_km: float | None = None
     #: ``explicit`` (the paper's: a state's own rate over its step), ``implicit`` (the step's end's rate,
     #: the step's equation solved to ``implicit_tolerance_mm`` within ``implicit_iterations`` runs) or ``heun``
     #: (the mean of the state's rate and the rate at the explicit step's end: second order, two runs a step)
@@ -129,7 +132,7 @@ class WearSettings:
             raise InputError(f"wear.save_km = {list(self.save_km)}: every mileage must lie in (0, total_km]")
         if not (self.sample_hz > 0 and self.max_steps >= 1):
             raise InputError("wear.sample_hz must be > 0 and wear.max_steps >= 1")
-        for key in ("step_tolerance_mm", "max_step_km"):
+        for key in ("step_tolerance_mm", "max_step_km", "substep_km"):
             v = getattr(self, key)
             if v is not None and not (np.isfinite(v) and v > 0):
                 raise InputError(f"wear.{key} = {v!r}: must be > 0 (or null)")
@@ -145,6 +148,11 @@ class WearSettings:
             raise InputError(
                 "wear.realisations = per_segment: a segment is wear.max_step_km of mileage (set it), worn by "
                 "explicit steps that end at its end (wear.step_scheme: explicit, wear.step_tolerance_mm: null)"
+            )
+        if self.substep_km is not None and (self.step_scheme != "explicit" or self.step_tolerance_mm is not None):
+            raise InputError(
+                "wear.substep_km: sub-steps replay the state's run within an explicit step that is not tried first "
+                "(wear.step_scheme: explicit, wear.step_tolerance_mm: null)"
             )
         if not (self.implicit_tolerance_mm > 0 and self.implicit_iterations >= 1):
             raise InputError("wear.implicit: tolerance_mm must be > 0 and max_iterations >= 1")
@@ -176,6 +184,7 @@ class WearSettings:
                 "max_steps": int(w["max_steps"]),
                 "step_tolerance_mm": _optional(w["step_tolerance_mm"]),
                 "max_step_km": _optional(w["max_step_km"]),
+                "substep_km": _optional(w["substep_km"]),
                 "step_scheme": w["step_scheme"],
                 "implicit_tolerance_mm": float(w["implicit"]["tolerance_mm"]),
                 "implicit_iterations": int(w["implicit"]["max_iterations"]),
@@ -319,13 +328,24 @@ class _Runs:
     weight: object = None
     #: the state the runs are for (its irregularities: :mod:`wpfts.wear.realisations`)
     state: int = 0
+    #: ``replay(res, profile, state)``: the run ``res`` of state ``state`` replayed on ``profile``
+    #: (:func:`wpfts.vehicle.replay.replay_run`), for ``settings.substep_km``
+    replay: object = None
 
     def of_state(self, state: int) -> "_Runs":
         return dataclasses.replace(self, state=state)
 
     def evaluate(self, profile) -> _Evaluated:
         """Run the track on ``profile`` and take its wear rate (``run`` None when the run did not complete)."""
-        res = self.simulate(profile, self.state)
+        return self._rate(profile, self.simulate(profile, self.state))
+
+    def replayed(self, ev: _Evaluated, profile) -> _Evaluated:
+        """The wear rate of state ``ev``'s run replayed on ``profile`` (its motions kept)."""
+        if self.replay is None:
+            raise InputError("wear.substep_km: this loop was given no way to replay its runs")
+        return self._rate(profile, self.replay(ev.res, profile, self.state))
+
+    def _rate(self, profile, res) -> _Evaluated:
         run = res.stored() if res.status == "ok" else None
         if run is None:
             return _Evaluated(profile, res, None)
@@ -407,6 +427,7 @@ def wear_evolution(
     stop=None,
     stop_requested=None,
     sample_weight=None,
+    replay=None,
 ) -> WearHistory:
     """Wear ``wheel`` over ``settings.total_km``, from 0 km or from the history ``resume`` (a checkpoint of
     the same wheel and settings, :mod:`wpfts.wear.checkpoint`).
@@ -421,7 +442,9 @@ def wear_evolution(
     asked before every run (after the previous step's ``on_step``): a signal number ends the loop there with
     status ``stopped`` (:mod:`wpfts.stopping`). The status is ``ok`` only when the loop reached
     ``settings.total_km``. ``sample_weight(s)``: the weight of a run's sample at track distance s in its wear
-    (the runs on a shortened track standing for the full one, :mod:`wpfts.wear.sections`).
+    (the runs on a shortened track standing for the full one, :mod:`wpfts.wear.sections`). ``replay(res, profile,
+    state)``: state ``state``'s run ``res`` replayed on ``profile`` (:func:`wpfts.vehicle.replay.replay_run`),
+    for the sub-steps of ``settings.substep_km`` (:func:`_substepped`).
 
     The step (``settings.step_tolerance_mm`` set): the proposed step (:func:`_first_step_km`) is tried, the
     worn profile run, and the step's local error (:func:`_step_error_mm`) held against the tolerance; a step
@@ -435,7 +458,7 @@ def wear_evolution(
     sigma, depth = (hist.sigma, hist.depth) if hist.sigma.size else (None, None)
     targets = sorted(set(settings.save_km) | {settings.total_km})
     cur, ts = None, time.perf_counter()
-    runs = _Runs(simulate, settings, mu, r0, sample_weight)
+    runs = _Runs(simulate, settings, mu, r0, sample_weight, replay=replay)
 
     def stopped() -> bool:
         if stop_requested is not None and (signum := stop_requested()) is not None:
@@ -463,7 +486,10 @@ def wear_evolution(
         if why:
             break
         dkm = _first_step_km(cur.rate, km, targets, settings, hist.rows)
-        st = _take_step(cur, sigma, dkm, wheel, km, runs.of_state(settings.draw(step + 1, km + dkm)), stopped)
+        if settings.substep_km is not None:
+            st = _substepped(cur, sigma, dkm, wheel, km, runs.of_state(settings.draw(step, km)))
+        else:
+            st = _take_step(cur, sigma, dkm, wheel, km, runs.of_state(settings.draw(step + 1, km + dkm)), stopped)
         if st.next is None:  # the profile update failed, or a stop was asked for during the trials
             if st.failure is not None:
                 hist.status, hist.reason = "profile update failed", f"at {km:.0f} km: {st.failure}"
@@ -480,6 +506,7 @@ def wear_evolution(
             step_iterations=st.runs,
             step_runs=st.total_runs,
             step_residual_mm=st.residual_mm,
+            step_substeps=st.substeps,
         )
         hist.rows[-1]["wall_time_s"] = time.perf_counter() - ts
         ts = time.perf_counter()
@@ -539,6 +566,8 @@ class _Step:
     residual_mm: float = np.nan
     #: the runs of every trial, rejected ones included (the step's cost)
     total_runs: int = 0
+    #: the sub-steps the step was worn in (``settings.substep_km``)
+    substeps: int = 1
 
 
 def _take_step(cur, sigma, dkm, wheel, km, runs: _Runs, stopped) -> _Step:
@@ -577,6 +606,25 @@ def _explicit_trial(cur, sigma, dkm, wheel, km, runs: _Runs, stopped, *, run: bo
             return _Step(nxt, inc, dkm, trials, err, runs=1, total_runs=trials + 1)
         trials += 1
         dkm *= shorter
+
+
+def _substepped(cur, sigma, dkm, wheel, km, here: _Runs) -> _Step:
+    """The explicit step of ``dkm`` km from state ``cur`` in equal sub-steps of at most ``settings.substep_km``:
+    the first at the state's own rate, each further one at the rate of the state's run replayed on the profile
+    worn so far (``here``: the runs of the state ``cur`` is, whose irregularities the run had). A band that
+    relieves itself within the step (docs/model.md §18) is followed at a replay's cost, not a run's."""
+    n = max(1, int(np.ceil(dkm / here.settings.substep_km - 1e-9)))
+    h = dkm / n
+    prof, ev, total = cur.profile, cur, np.zeros(sigma.size)
+    try:
+        for i in range(n):
+            if i > 0:
+                ev = here.replayed(cur, prof)
+            prof, inc = _worn(prof, sigma, ev.rate, h, wheel, km + i * h)
+            total += inc
+    except InputError as e:
+        return _Step(None, None, dkm, failure=e, substeps=n)
+    return _Step(_Evaluated(prof, None, None), total, dkm, substeps=n)
 
 
 def _take_heun_step(cur, sigma, dkm, wheel, km, runs: _Runs, stopped) -> _Step:

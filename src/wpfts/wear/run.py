@@ -42,6 +42,7 @@ from wpfts.profiles.profile import Profile
 from wpfts.stopping import StopRequested, stop_requests
 from wpfts.tables import write_csv_table, write_parquet
 from wpfts.vehicle.parameters import static_wheel_load
+from wpfts.vehicle.replay import replay_run
 from wpfts.vehicle.run import prepare_track_run
 from wpfts.vehicle.step_guard import FINEST_STEP_S, first_step, run_refined
 from wpfts.wear.checkpoint import NAME as CHECKPOINT
@@ -318,6 +319,11 @@ def configured_wear(
         previous.update(run_dt_s=dt, creep_step_p999=res.meta.get("creep_step_p999", np.nan))
         return res
 
+    def replay(res, profile, state):
+        veh = {**vehicle, "dt_s": float(res.meta["dt"])}
+        sim = prepare_track_run(profile, track_params, run_track, states.of_state(state), contact, veh, geometry)
+        return replay_run(res, sim)
+
     def on_step(h):
         save_checkpoint(out / CHECKPOINT, h, key, settings)
         write_summary(summarise(h, limits, wear, h.wall_time, wheel.name), out / PROGRESS)
@@ -347,6 +353,7 @@ def configured_wear(
             stop=stop,
             stop_requested=requested,
             sample_weight=short.weight if short is not None else None,
+            replay=replay,
         )
     summary = summarise(hist, limits, wear, hist.wall_time, wheel.name)
     if hist.status == "stopped":  # the checkpoint of the last step stands; no result is written

@@ -145,6 +145,7 @@ wear:                         # long-term wheel wear (paper Fig. 14): config/REA
   threshold_mm: 0.1           # largest depth of one update step
   step_tolerance_mm: null     # step error control, mm (null: the paper's rule; 0.01-0.02: see docs/model.md §18)
   max_step_km: null           # the longest step, km (null: none)
+  substep_km: null            # sub-steps of each step, km: the state's run replayed on the profile as it wears (null: none; docs/model.md §18)
   step_scheme: explicit       # explicit (the paper's: a state's rate over its step) | implicit (the step's end's rate) | heun (their mean: docs/model.md §18)
   implicit: {tolerance_mm: 0.005, max_iterations: 4}   # the implicit step's equation solved to this residual, mm, in at most this many runs
   track_share: 1.0            # the loop's runs take this share of each circular part and of the straight, weighed back (docs/model.md §18)

@@ -357,6 +357,7 @@ properties:
       max_steps: {type: integer, minimum: 1, default: 300}
       step_tolerance_mm: {type: [number, "null"], exclusiveMinimum: 0, default: null}
       max_step_km: {type: [number, "null"], exclusiveMinimum: 0, default: null}
+      substep_km: {type: [number, "null"], exclusiveMinimum: 0, default: null}
       step_scheme: {enum: [explicit, implicit, heun], default: explicit}
       track_share: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0}
       realisations: {enum: [fixed, per_state, per_segment], default: fixed}
