@@ -77,6 +77,7 @@ UNITS = {
     "step_iterations": "1",
     "step_residual_mm": "mm",
     "step_runs": "1",
+    "step_substeps": "1",
     "max_rate_mm_per_10000km": "mm/10000km",
     "tread_rate_mm_per_10000km": "mm/10000km",
     "flange_rate_mm_per_10000km": "mm/10000km",
