@@ -8,6 +8,7 @@ import yaml
 
 from wpfts.config import DEFAULT_FILE, SCHEMA_FILE, load
 from wpfts.errors import InputError
+from wpfts.wear.evolution import WearSettings
 
 
 def test_the_default_is_the_papers_case_with_the_schemas_defaults():
@@ -30,6 +31,15 @@ def test_a_users_file_is_merged_over_it(tmp_path):
     assert cfg["design"]["samples"] == 5 and cfg["design"]["bounds"] == base["design"]["bounds"]
     assert list(cfg["weights"]["cases"]) == ["only_wear"]  # replaced whole, not merged
     assert cfg["track"] == base["track"]
+
+
+@pytest.mark.parametrize("name", ["robust.yaml", "wear_compare.yaml"])
+def test_the_example_configs_load_over_the_papers_case(name):
+    # the overlays config/ offers (config/README.md) are valid and leave the paper's case where they do not speak
+    cfg = load(Path(__file__).resolve().parents[1] / "config" / name)
+    assert cfg["run"]["name"] != load()["run"]["name"]  # their results go beside the default case's
+    assert cfg["track"] == load()["track"]
+    WearSettings.from_config(cfg["wear"], cfg["contact"])  # the loop takes its wear section as it is
 
 
 @pytest.mark.parametrize(
