@@ -36,9 +36,9 @@ def test_a_users_file_is_merged_over_it(tmp_path):
 @pytest.mark.parametrize("name", ["robust.yaml", "wear_compare.yaml"])
 def test_the_example_configs_load_over_the_papers_case(name):
     # the overlays config/ offers (config/README.md) are valid and leave the paper's case where they do not speak
-    cfg = load(Path(__file__).resolve().parents[1] / "config" / name)
-    assert cfg["run"]["name"] != load()["run"]["name"]  # their results go beside the default case's
-    assert cfg["track"] == load()["track"]
+    cfg, base = load(Path(__file__).resolve().parents[1] / "config" / name), load()
+    assert cfg["run"]["name"] != base["run"]["name"]  # their results go beside the default case's
+    assert cfg["track"] == base["track"]
     WearSettings.from_config(cfg["wear"], cfg["contact"])  # the loop takes its wear section as it is
 
 
