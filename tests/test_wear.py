@@ -1166,6 +1166,43 @@ def test_a_step_in_substeps_wears_each_at_the_rate_of_the_states_run_replayed_on
         WearSettings(substep_km=100.0, step_tolerance_mm=0.01)
 
 
+def test_a_substep_whose_replay_wears_faster_ends_the_step_at_the_depth_threshold():
+    """A replayed rate that would take the step past ``threshold_mm`` (a band growing within the step) ends
+    the step where the step's depth first reaches the threshold, to rounding: the mileage by hand from the
+    two rates; a replay wearing no faster leaves the step as proposed, in all its sub-steps."""
+    import dataclasses
+
+    from wpfts.wear.evolution import _Evaluated, _substepped
+
+    wheel = wheel_profile("S1002", 1e-4)
+    sigma = np.linspace(0.0, arc_length(wheel)[-1], 600)
+    tread = 1e-6 * np.exp(-(((sigma - 0.5 * sigma[-1]) / 0.004) ** 2))  # m/km: 0.01 mm per 10 km at the peak
+    flank = 2e-6 * np.exp(-(((sigma - 0.15 * sigma[-1]) / 0.002) ** 2))  # a band the state's run hardly wore
+    cur = _Evaluated(wheel, None, None, rate=tread)
+    settings = WearSettings(threshold_mm=0.1, max_step_km=250.0, substep_km=62.5)
+
+    class Replays:  # the state's run replayed: the band worn at ``flank`` from the second sub-step on
+        def __init__(self, grows):
+            self.settings, self.grows, self.calls = settings, grows, 0
+
+        def replayed(self, ev, profile):
+            self.calls += 1
+            return dataclasses.replace(ev, profile=profile, rate=tread + self.grows * flank)
+
+    even = Replays(0.0)
+    st = _substepped(cur, sigma, 80.0, wheel, 0.0, even)
+    assert (st.km, st.substeps, even.calls) == (80.0, 2, 1)
+    assert np.allclose(st.inc, tread * 80.0, rtol=1e-12, atol=0)
+    grows = Replays(40.0)  # the band at 80e-6 m/km: 0.1 mm within 1.25 km of the second sub-step
+    st = _substepped(cur, sigma, 250.0, wheel, 0.0, grows)
+    fast = tread + 40.0 * flank
+    by_hand = 62.5 + np.min((1e-4 - 62.5 * tread) / fast)
+    assert st.substeps == 2 and grows.calls == 1 and st.km == pytest.approx(by_hand, rel=1e-12)
+    assert st.inc.max() == pytest.approx(1e-4, rel=1e-12)
+    assert sigma[np.argmax(st.inc)] == pytest.approx(0.15 * sigma[-1], abs=0.001)  # the band, not the tread
+    assert st.next.profile is not wheel and st.next.res is None  # worn there; the next state a new run
+
+
 def test_heuns_step_wears_the_mean_of_the_states_and_the_predictors_rate(short_track):
     """wear.step_scheme: heun: the first step's worn area is the step times the mean of the state's worn-area
     rate and that of the run on the explicit step's worn profile (the predictor: the explicit loop under error

@@ -613,19 +613,40 @@ def _substepped(cur, sigma, dkm, wheel, km, here: _Runs) -> _Step:
     """The explicit step of ``dkm`` km from state ``cur`` in equal sub-steps of at most ``settings.substep_km``:
     the first at the state's own rate, each further one at the rate of the state's run replayed on the profile
     worn so far (``here``: the runs of the state ``cur`` is, whose irregularities the run had). A band that
-    relieves itself within the step (docs/model.md §18) is followed at a replay's cost, not a run's."""
+    relieves itself within the step (docs/model.md §18) is followed at a replay's cost, not a run's.
+
+    The step keeps the depth threshold: a replayed rate that would take the step's depth past
+    ``settings.threshold_mm`` (a band that grows within the step) ends the step there, its last sub-step
+    shortened to the mileage where the first point of the profile reaches the threshold
+    (:func:`_substep_to_threshold`); the next state is a new run on that profile."""
     n = max(1, int(np.ceil(dkm / here.settings.substep_km - 1e-9)))
     h = dkm / n
-    prof, ev, total = cur.profile, cur, np.zeros(sigma.size)
+    limit = here.settings.threshold_mm * 1e-3
+    prof, ev, total, done = cur.profile, cur, np.zeros(sigma.size), 0.0
     try:
         for i in range(n):
+            hi = h  # the first sub-step is at the state's rate, which proposed the step within the threshold
             if i > 0:
                 ev = here.replayed(cur, prof)
-            prof, inc = _worn(prof, sigma, ev.rate, h, wheel, km + i * h)
+                hi = _substep_to_threshold(total, _on_grid(ev.rate, sigma.size), h, limit)
+            prof, inc = _worn(prof, sigma, ev.rate, hi, wheel, km + done)
             total += inc
+            done += hi
+            if hi < h:
+                return _Step(_Evaluated(prof, None, None), total, done, substeps=i + 1)
     except InputError as e:
         return _Step(None, None, dkm, failure=e, substeps=n)
     return _Step(_Evaluated(prof, None, None), total, dkm, substeps=n)
+
+
+def _substep_to_threshold(total: np.ndarray, rate: np.ndarray, h: float, limit: float) -> float:
+    """The sub-step (km, at most ``h``) at ``rate`` (m/km) after which the step's depth ``total`` (m) first
+    reaches ``limit`` (m) somewhere: ``h`` when it stays below, else min over the wearing points of
+    (limit − total) / rate."""
+    if not np.max(total + rate * h) > limit:
+        return h
+    on = rate > 0
+    return float(min(h, np.min((limit - total[on]) / rate[on])))
 
 
 def _take_heun_step(cur, sigma, dkm, wheel, km, runs: _Runs, stopped) -> _Step:
