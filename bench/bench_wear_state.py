@@ -2,9 +2,10 @@
 100 Hz), ``N`` states of 250 km each from new (the run, its wear, the smoothing, the update, the measures), on
 the whole track and on shortened ones (``wear.track_share``), each state's step worn in sub-steps of ``--substep``
 km if given (``wear.substep_km``: the run replayed on the profile as it wears). Prints the median, min and max of
-the states' wall times (the first state, which compiles, left out) per share.
+the states' wall times (the first state, which compiles, left out) per share, and the run steps the states took.
+``--wheel`` another profile (a catalogue name or a file: a flange-wearing recommendation's states need finer steps).
 
-    .venv/bin/python bench/bench_wear_state.py [--states 6] [--share 1 0.3333333333] [--substep 62.5]
+    .venv/bin/python bench/bench_wear_state.py [--states 6] [--share 1 0.3333333333] [--substep 62.5] [--wheel W]
 """
 
 import argparse
@@ -17,8 +18,9 @@ from wpfts.cli import configured_inputs
 from wpfts.wear.run import wear_of_config
 
 
-def state_walls(share: float, states: int, substep: float | None = None) -> list[float]:
-    cfg, wheel, irr, vehicle = configured_inputs(types.SimpleNamespace(config=None, wheel="S1002", rail="60E2"))
+def state_walls(share: float, states: int, substep: float | None = None, wheel: str = "S1002"):
+    """The states' wall times (s, the first left out) and their runs' steps (ms)."""
+    cfg, wheel, irr, vehicle = configured_inputs(types.SimpleNamespace(config=None, wheel=wheel, rail="60E2"))
     km = 250.0 * states
     wear = {**cfg["wear"], "track_share": share, "max_step_km": 250.0, "total_km": km, "save_km": [km]}
     wear["substep_km"] = substep
@@ -30,7 +32,7 @@ def state_walls(share: float, states: int, substep: float | None = None) -> list
 
         rows = pd.read_parquet(Path(tmp) / "evolution.parquet")
     assert summary["status"] == "ok"
-    return [float(w) for w in rows["wall_time_s"].dropna()][1:]
+    return [float(w) for w in rows["wall_time_s"].dropna()][1:], sorted(set(rows["run_dt_s"].dropna() * 1e3))
 
 
 def main():
@@ -38,12 +40,13 @@ def main():
     ap.add_argument("--states", type=int, default=6)
     ap.add_argument("--share", nargs="+", type=float, default=[1.0, 0.3333333333])
     ap.add_argument("--substep", type=float, default=None, help="wear.substep_km (default: none)")
+    ap.add_argument("--wheel", default="S1002", help="the profile: a catalogue name or a file (default S1002)")
     a = ap.parse_args()
     for share in a.share:
-        w = state_walls(share, a.states, a.substep)
+        w, dt = state_walls(share, a.states, a.substep, a.wheel)
         print(
-            f"track_share {share:.3g}, substep_km {a.substep}: a state {statistics.median(w):.2f} s median "
-            f"(min {min(w):.2f}, max {max(w):.2f}; {len(w)} states)",
+            f"{a.wheel}, track_share {share:.3g}, substep_km {a.substep}: a state {statistics.median(w):.2f} s "
+            f"median (min {min(w):.2f}, max {max(w):.2f}; {len(w)} states; run steps {dt} ms)",
             flush=True,
         )
 

@@ -1045,19 +1045,20 @@ def test_each_segments_draw_wears_exactly_its_segment(per_state_track):
     """wear.realisations: per_segment: the states of each wear.max_step_km of mileage run on that segment's
     draw, and the steps end at the segments' ends, so that every draw wears exactly its segment's mileage. Where
     the threshold cuts a step short, the next state runs the same draw on the relieved profile (per_state gives
-    it the next draw, and the cut draw less mileage); where it cuts none, the loop is per_state's, bit for bit."""
+    it the next draw, and the cut draw less mileage); where it cuts none, the loop is per_state's, bit for bit.
+    With wear.segment_km longer than the bound, the states within a segment share its draw."""
     wheel = wheel_profile("S1002", 1e-4)
     quiet = {"r0": 0.46, "mu": 0.3, "log": lambda m: None}
     common = {"total_km": 500.0, "max_step_km": 250.0, "save_km": (500.0,)}
 
-    def loop(realisations, threshold_mm):
+    def loop(realisations, threshold_mm, segment_km=None):
         draws = []
 
         def simulate(profile, k):
             draws.append(k)
             return per_state_track(profile, k)
 
-        s = WearSettings(**common, threshold_mm=threshold_mm, realisations=realisations)
+        s = WearSettings(**common, threshold_mm=threshold_mm, realisations=realisations, segment_km=segment_km)
         return wear_evolution(wheel, simulate, _measure, s, **quiet).rows, draws
 
     whole, _ = loop("per_state", 1.0)
@@ -1076,6 +1077,14 @@ def test_each_segments_draw_wears_exactly_its_segment(per_state_track):
     assert all(r["step_km"] <= (r["realisation"] + 1) * 250.0 - r["km"] + 1e-9 for r in rows[:-1])
     rows, draws = loop("per_state", cut)
     assert draws[:2] == [0, 1] and [r["realisation"] for r in rows] == list(range(len(rows)))
+    # wear.segment_km: the draws follow the mileage, not the steps: two 250 km states on each 500 km draw
+    rows, draws = loop("per_segment", 1.0, segment_km=500.0)
+    assert [r["km"] for r in rows] == [0.0, 250.0, 500.0] and draws == [0, 0, 1]
+    assert rows[0] == {**rows[0], **{k: v for k, v in whole[0].items() if k != "wall_time_s"}}  # state 0 the same
+    with pytest.raises(InputError, match="wear.segment_km"):
+        WearSettings(realisations="per_state", max_step_km=250.0, segment_km=500.0)
+    with pytest.raises(InputError, match="at least wear.max_step_km"):
+        WearSettings(realisations="per_segment", max_step_km=250.0, segment_km=125.0)
     with pytest.raises(InputError, match="wear.max_step_km"):
         WearSettings(realisations="per_segment")
     with pytest.raises(InputError, match="step_tolerance_mm"):

@@ -117,9 +117,11 @@ class WearSettings:
     #: :mod:`wpfts.wear.sections`)
     track_share: float = 1.0
     #: ``fixed`` (every state on the track's irregularities), ``per_state`` (state k on its own realisation of
-    #: their spectrum) or ``per_segment`` (the states of each ``max_step_km`` of mileage on that segment's own
+    #: their spectrum) or ``per_segment`` (the states of each ``segment_km`` of mileage on that segment's own
     #: realisation: :mod:`wpfts.wear.realisations`)
     realisations: str = "fixed"
+    #: the mileage of one ``per_segment`` realisation, km (None: ``max_step_km``); at least ``max_step_km``
+    segment_km: float | None = None
     law: WearLaw = field(default_factory=WearLaw)
 
     def __post_init__(self):
@@ -133,7 +135,7 @@ class WearSettings:
             raise InputError(f"wear.save_km = {list(self.save_km)}: every mileage must lie in (0, total_km]")
         if not (self.sample_hz > 0 and self.max_steps >= 1):
             raise InputError("wear.sample_hz must be > 0 and wear.max_steps >= 1")
-        for key in ("step_tolerance_mm", "max_step_km", "substep_km"):
+        for key in ("step_tolerance_mm", "max_step_km", "substep_km", "segment_km"):
             v = getattr(self, key)
             if v is not None and not (np.isfinite(v) and v > 0):
                 raise InputError(f"wear.{key} = {v!r}: must be > 0 (or null)")
@@ -149,6 +151,13 @@ class WearSettings:
             raise InputError(
                 "wear.realisations = per_segment: a segment is wear.max_step_km of mileage (set it), worn by "
                 "explicit steps that end at its end (wear.step_scheme: explicit, wear.step_tolerance_mm: null)"
+            )
+        if self.segment_km is not None and self.realisations != "per_segment":
+            raise InputError(f"wear.segment_km = {self.segment_km}: only with wear.realisations: per_segment")
+        if self.segment_km is not None and self.segment_km < self.max_step_km:
+            raise InputError(
+                f"wear.segment_km = {self.segment_km}: at least wear.max_step_km = {self.max_step_km} (the steps "
+                "end at the segments' ends, so a shorter segment would be the bound)"
             )
         if self.substep_km is not None and (self.step_scheme != "explicit" or self.step_tolerance_mm is not None):
             raise InputError(
@@ -191,6 +200,7 @@ class WearSettings:
                 "implicit_iterations": int(w["implicit"]["max_iterations"]),
                 "track_share": float(w["track_share"]),
                 "realisations": w["realisations"],
+                "segment_km": _optional(w["segment_km"]),
             }
         with keys_of("contact"):
             grid = contact["fastsim_grid"]
@@ -206,15 +216,19 @@ class WearSettings:
     def draw(self, step: int, km: float) -> int:
         """Which realisation of the irregularities the state ``step`` at ``km`` runs on
         (:mod:`wpfts.wear.realisations`; 0 the track's own, always with ``fixed``): its step number with
-        ``per_state``, the number of its ``max_step_km`` segment of mileage with ``per_segment``."""
+        ``per_state``, the number of its segment of mileage with ``per_segment``."""
         if self.realisations == "per_segment":
             return self.segment(km)
         return step if self.realisations == "per_state" else 0
 
+    @property
+    def segment_length_km(self) -> float:
+        """A ``per_segment`` realisation's mileage: ``segment_km``, else ``max_step_km``."""
+        return self.segment_km if self.segment_km is not None else self.max_step_km
+
     def segment(self, km: float) -> int:
-        """The number of the ``max_step_km`` segment of mileage that ``km`` lies in (its end counts as the
-        next one's start)."""
-        return int(np.floor(km / self.max_step_km + SEGMENT_ROUNDING))
+        """The number of the segment of mileage that ``km`` lies in (its end counts as the next one's start)."""
+        return int(np.floor(km / self.segment_length_km + SEGMENT_ROUNDING))
 
     def wheel_rows(self, nw: int) -> list[int]:
         return list(range(2 * nw)) if self.wheels == "all" else [0, 1]
@@ -384,7 +398,7 @@ def _first_step_km(rate: np.ndarray, km: float, targets, settings, rows) -> floa
     if settings.max_step_km is not None:
         dkm = min(dkm, settings.max_step_km)
     if settings.realisations == "per_segment":  # a segment's draw wears exactly its segment
-        dkm = min(dkm, (settings.segment(km) + 1) * settings.max_step_km - km)
+        dkm = min(dkm, (settings.segment(km) + 1) * settings.segment_length_km - km)
     prev = rows[-2] if len(rows) >= 2 else {}
     err = prev.get("step_error_mm", np.nan)
     if settings.step_tolerance_mm is not None and np.isfinite(err):

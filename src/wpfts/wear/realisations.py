@@ -17,7 +17,10 @@ exactly its segment's mileage: where the depth threshold cuts a step short (a dr
 fast), the next state runs the same draw on the relieved profile for the rest of the segment, instead of a new
 draw standing for a whole step. ``per_state`` gives such a draw less mileage than the others (the rest of its
 step goes to the next draw), an under-weighting of the draws that wear fastest; ``per_segment`` does not. Where
-the threshold never cuts a step, the two are the same loop.
+the threshold never cuts a step, the two are the same loop. ``wear.segment_km`` sets the segment's mileage apart
+from the step's bound (at least the bound; null: the bound): the draws are then a function of the mileage alone,
+so that loops stepped differently (250 and 125 km states) run the same draw over the same mileage and their
+comparison holds the step alone, not the draws' sequence as well.
 
 A measured irregularity file is one realisation: ``per_state`` and ``per_segment`` need a spectrum.
 """

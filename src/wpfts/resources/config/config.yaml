@@ -149,7 +149,8 @@ wear:                         # long-term wheel wear (paper Fig. 14): config/REA
   step_scheme: explicit       # explicit (the paper's: a state's rate over its step) | implicit (the step's end's rate) | heun (their mean: docs/model.md §18)
   implicit: {tolerance_mm: 0.005, max_iterations: 4}   # the implicit step's equation solved to this residual, mm, in at most this many runs
   track_share: 1.0            # the loop's runs take this share of each circular part and of the straight, weighed back (docs/model.md §18)
-  realisations: fixed         # fixed: every state on the track's irregularities | per_state: state k on its own realisation of their spectrum | per_segment: each max_step_km of mileage on its own (docs/model.md §18)
+  realisations: fixed         # fixed: every state on the track's irregularities | per_state: state k on its own realisation of their spectrum | per_segment: each segment_km of mileage on its own (docs/model.md §18)
+  segment_km: null            # per_segment's segment, km (null: max_step_km; at least max_step_km)
   wheels: all                 # all (the eight wheels averaged) | leading (the first wheelset)
   smoothing: {moving_mm: 1.0, lowess_mm: 3.0}
   save_km: [50000.0, 100000.0, 150000.0]   # worn profiles written at these mileages

@@ -361,6 +361,7 @@ properties:
       step_scheme: {enum: [explicit, implicit, heun], default: explicit}
       track_share: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0}
       realisations: {enum: [fixed, per_state, per_segment], default: fixed}
+      segment_km: {type: [number, "null"], exclusiveMinimum: 0, default: null}
       implicit:
         type: object
         default: {}
