@@ -19,10 +19,11 @@ from wpfts.wear.run import wear_of_config
 
 
 def state_walls(share: float, states: int, substep: float | None = None, wheel: str = "S1002"):
-    """The states' wall times (s, the first left out) and their runs' steps (ms)."""
+    """The states' wall times (s, the first left out), their runs' steps (ms) and the mileage reached (km)."""
     cfg, wheel, irr, vehicle = configured_inputs(types.SimpleNamespace(config=None, wheel=wheel, rail="60E2"))
-    km = 250.0 * states
+    km = 250.0 * states  # a flange-wearing profile's steps are shorter: it stops at ``states`` states instead
     wear = {**cfg["wear"], "track_share": share, "max_step_km": 250.0, "total_km": km, "save_km": [km]}
+    wear["max_steps"] = states
     wear["substep_km"] = substep
     with tempfile.TemporaryDirectory() as tmp:
         summary = wear_of_config(
@@ -31,8 +32,9 @@ def state_walls(share: float, states: int, substep: float | None = None, wheel: 
         import pandas as pd
 
         rows = pd.read_parquet(Path(tmp) / "evolution.parquet")
-    assert summary["status"] == "ok"
-    return [float(w) for w in rows["wall_time_s"].dropna()][1:], sorted(set(rows["run_dt_s"].dropna() * 1e3))
+    assert summary["status"] in ("ok", "max_steps"), summary["status"]
+    walls = [float(w) for w in rows["wall_time_s"].dropna()][1:]
+    return walls, sorted(set(rows["run_dt_s"].dropna() * 1e3)), float(rows["km"].iloc[-1])
 
 
 def main():
@@ -43,10 +45,10 @@ def main():
     ap.add_argument("--wheel", default="S1002", help="the profile: a catalogue name or a file (default S1002)")
     a = ap.parse_args()
     for share in a.share:
-        w, dt = state_walls(share, a.states, a.substep, a.wheel)
+        w, dt, km = state_walls(share, a.states, a.substep, a.wheel)
         print(
             f"{a.wheel}, track_share {share:.3g}, substep_km {a.substep}: a state {statistics.median(w):.2f} s "
-            f"median (min {min(w):.2f}, max {max(w):.2f}; {len(w)} states; run steps {dt} ms)",
+            f"median (min {min(w):.2f}, max {max(w):.2f}; {len(w)} states to {km:.0f} km; run steps {dt} ms)",
             flush=True,
         )
 

@@ -9,10 +9,10 @@
 # and its step is worn in sub-steps of 62.5 km, each after the first at the rate of the state's run replayed on
 # the profile as worn so far. S1002's largest depth at 150 000 km is then the 62.5 km loop's within 0.1 % from a
 # quarter of its runs; thresholds 0.1 and 0.05 mm and two irregularity seeds agree within 5 %, but 125 km states
-# end 7.7 % lower (docs/model.md §18: the four S1002 loops 3.05 mm ± 4 %). Known defect: the sub-steps are not yet
-# held to the depth threshold (on total_wear-R1 one 250 km step wore 0.305 mm from 133 700 km on), so read a loop
-# whose largest depth jumps by more than threshold_mm in one step as broken from there. Its cost on a
-# flange-wearing profile, whose runs need finer steps, was not measured.
+# end 7.7 % lower (docs/model.md §18: the four S1002 loops 3.05 mm ± 4 %). Since 2026-12-25 a step ends where a
+# replayed sub-step would take its depth past threshold_mm (before, one 250 km step of total_wear-R1 wore
+# 0.305 mm). A flange-wearing profile (the default case's oor_shape_stability R2/R3) costs about 3.9 s a state
+# but its flange cuts each state to 60-100 km: 150 000 km would take about 1500 states, more than max_steps.
 run:
   name: S1002_60E2_wear_compare
 wear:
