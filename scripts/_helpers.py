@@ -6,18 +6,34 @@ beside its log (``<log>.job.json``) so that the script can be run again by hand 
 That job then logs to the terminal and writes the job's outputs again (Snakemake sees them as newer than
 their dependants, which it re-runs on its next call)."""
 
-import json
-import logging
-import os
 import sys
-import time
-import traceback
-from contextlib import contextmanager
-from pathlib import Path
 
-import psutil
+from wpfts import forkserver
 
-from wpfts.stopping import StopRequested
+
+def _job_of_snakemake() -> bool:
+    """Whether this process is a rule script Snakemake started (its ``snakemake`` object set by Snakemake's
+    preamble before the script's first line), not a script run by hand or a module importing this one."""
+    main = sys.modules.get("__main__")
+    return main is not None and hasattr(main, "snakemake") and hasattr(main, "__real_file__")
+
+
+# a job of a local run (make run) goes to the fork server before this module's and the script's imports: the
+# server's child runs it (wpfts.forkserver), and this process ends with its code
+if _job_of_snakemake() and (_code := forkserver.delegate()) is not None:
+    sys.exit(_code)
+
+import json  # noqa: E402 - after the hand-over, which needs none of them
+import logging  # noqa: E402
+import os  # noqa: E402
+import time  # noqa: E402
+import traceback  # noqa: E402
+from contextlib import contextmanager  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import psutil  # noqa: E402
+
+from wpfts.stopping import StopRequested  # noqa: E402
 
 
 class Stages:
@@ -135,14 +151,16 @@ if _main is not None and Path(getattr(_main, "__file__", "")).resolve().parent =
 
 
 def process_age_s() -> float:
-    """Seconds since this process was created. On Linux from the process's start in clock ticks since boot
-    (``/proc/self/stat``) against the boot-time clock: psutil's ``create_time()`` adds the boot time, which
-    Linux gives in whole seconds (``btime``), so its age is off by up to 1 s (0.5 s on the machine of
-    BENCHMARKS.md's rows before 2026-12-24: every job's logged start had that added)."""
+    """Seconds since the job's process was created: this process, or for a job the fork server runs, the
+    process Snakemake started, which handed the job over (:data:`wpfts.forkserver.STARTED_ENV`). On Linux
+    from the process's start in clock ticks since boot (``/proc/self/stat``) against the boot-time clock:
+    psutil's ``create_time()`` adds the boot time, which Linux gives in whole seconds (``btime``), so its age
+    is off by up to 1 s (0.5 s on the machine of BENCHMARKS.md's rows before 2026-12-24: every job's logged
+    start had that added)."""
     try:
-        with open("/proc/self/stat") as f:
-            ticks = int(f.read().rsplit(")", 1)[1].split()[19])  # field 22, starttime
-        return time.clock_gettime(time.CLOCK_BOOTTIME) - ticks / os.sysconf("SC_CLK_TCK")
+        started = os.environ.get(forkserver.STARTED_ENV)
+        started = float(started) if started else forkserver.started_boottime()
+        return time.clock_gettime(time.CLOCK_BOOTTIME) - started
     except (OSError, AttributeError, ValueError, IndexError):  # not Linux
         return time.time() - psutil.Process().create_time()
 

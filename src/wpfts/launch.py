@@ -7,16 +7,33 @@ stops at its next step boundary with its checkpoint written and its outputs not 
 the short jobs end at once, and Snakemake then exits with the jobs marked failed; ``make resume`` goes on.
 Ctrl-C (SIGINT) reaches every process of the terminal's process group, Snakemake's jobs included, by
 itself: the launcher only waits for Snakemake then.
+
+For a run on this machine the launcher also starts the fork server of :mod:`wpfts.forkserver` for the length of
+the run (its log ``.snakemake/fork-server.log``), in the launcher's process group, so that a kill of the group
+ends it and its children with the rest; ``WPFTS_FORK_SERVER=off`` runs every job in a fresh process instead.
 """
 
 from __future__ import annotations
 
+import os
+import shutil
 import signal
 import subprocess
 import sys
+import tempfile
+from contextlib import contextmanager
 from pathlib import Path
 
 import psutil
+
+from wpfts import forkserver
+
+#: Snakemake options after which its jobs do not run on this machine (a cluster's executor or profile), or do
+#: not run at all
+NO_LOCAL_JOBS = (
+    *("--executor", "-e", "--profile", "--workflow-profile"),
+    *("--dry-run", "--dryrun", "-n", "--lint", "--report", "--unlock", "--touch", "-t", "--help", "-h"),
+)
 
 
 def snakemake_executable() -> str:
@@ -41,9 +58,79 @@ def signal_tree(pid: int, signum: int) -> list[int]:
     return sent
 
 
+def workdir(args: list[str]) -> Path:
+    """The working directory Snakemake's ``args`` name (``--directory``/``-d``), else the current one."""
+    for i, a in enumerate(args[:-1]):
+        if a in ("--directory", "-d"):
+            return Path(args[i + 1])
+    return Path(".")
+
+
+def jobs_run_here(args: list[str]) -> bool:
+    """Whether Snakemake called with ``args`` runs its jobs on this machine (no executor but the local one, no
+    profile, not a dry run)."""
+    for i, a in enumerate(args):
+        name, _, value = a.partition("=")
+        if name in ("--executor", "-e"):
+            value = value or (args[i + 1] if i + 1 < len(args) else "")
+            if value != "local":
+                return False
+        elif name in NO_LOCAL_JOBS:
+            return False
+    return True
+
+
+def scripts_dir(args: list[str]) -> Path:
+    """The rule scripts beside the Snakefile that ``args`` name (``--snakefile``/``-s``, else the one in the
+    current directory)."""
+    for i, a in enumerate(args[:-1]):
+        if a in ("--snakefile", "-s"):
+            return Path(args[i + 1]).resolve().parent / "scripts"
+    return Path("scripts").resolve()
+
+
+@contextmanager
+def fork_server(args: list[str]):
+    """The fork server for the jobs of a Snakemake run with ``args`` (none where its jobs do not run here, or
+    ``WPFTS_FORK_SERVER=off``): started before it, its socket named in this process's environment (which
+    Snakemake and its jobs inherit), stopped after it."""
+    if os.environ.get(forkserver.ENV) == "off" or not jobs_run_here(args):
+        yield None
+        return
+    tmp = tempfile.mkdtemp(prefix="wpfts-fork-")
+    sock = os.path.join(tmp, "socket")
+    logdir = workdir(args) / ".snakemake"
+    logdir.mkdir(parents=True, exist_ok=True)
+    env = {**os.environ, **{v: "1" for v in forkserver.THREAD_VARS}}  # as Snakemake sets them for 1 thread
+    with open(logdir / "fork-server.log", "w") as log:
+        server = subprocess.Popen(
+            [sys.executable, "-m", "wpfts.forkserver", sock, str(scripts_dir(args))],
+            stdout=log,
+            stderr=subprocess.STDOUT,
+            env=env,
+        )
+    os.environ[forkserver.ENV] = sock
+    try:
+        yield server
+    finally:
+        del os.environ[forkserver.ENV]
+        server.terminate()
+        try:
+            server.wait(timeout=60)
+        except subprocess.TimeoutExpired:
+            server.kill()
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
 def run_forwarding(cmd: list[str]) -> int:
-    """Run ``cmd``; a SIGTERM or SIGHUP received meanwhile is sent to it and its descendants as SIGTERM.
-    Returns its exit code."""
+    """Run ``cmd`` (Snakemake and its arguments) beside a fork server for its jobs (:func:`fork_server`); a
+    SIGTERM or SIGHUP received meanwhile is sent to it and its descendants as SIGTERM. Returns its exit
+    code."""
+    with fork_server(cmd[1:]):
+        return _forwarding(cmd)
+
+
+def _forwarding(cmd: list[str]) -> int:
     child = subprocess.Popen(cmd)
 
     def forward(signum, frame):

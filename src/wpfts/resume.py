@@ -25,7 +25,7 @@ import sys
 from base64 import urlsafe_b64decode
 from pathlib import Path
 
-from wpfts.launch import run_forwarding, snakemake_executable
+from wpfts.launch import run_forwarding, snakemake_executable, workdir
 
 #: the temporary files of :func:`wpfts.files.atomic_path`: ``.<stem>.<random>.part<suffix>``
 PART_GLOB = ".*.part*"
@@ -123,14 +123,6 @@ def remove_killed_outputs(directory: str | os.PathLike = ".") -> list[Path]:
     """Remove :func:`killed_outputs`, but only while no other Snakemake runs in ``directory`` (its running
     jobs' outputs are marked too). Returns the files removed."""
     return _remove_while_idle(lambda: killed_outputs(directory), directory)
-
-
-def workdir(args: list[str]) -> Path:
-    """The workflow's directory: ``--directory``/``-d`` of the Snakemake arguments, else the current one."""
-    for i, a in enumerate(args[:-1]):
-        if a in ("--directory", "-d"):
-            return Path(args[i + 1])
-    return Path(".")
 
 
 def main(argv: list[str] | None = None) -> int:
