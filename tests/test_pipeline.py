@@ -50,7 +50,10 @@ OPTIMISATION = {
 
 
 def smk(workdir, *args, check=True):
-    cmd = [str(BIN / "snakemake"), "--snakefile", str(REPO / "Snakefile"), "--directory", str(workdir), *args]
+    """Snakemake in ``workdir`` as ``make run`` calls it (``python -m wpfts.launch``: its jobs through the fork
+    server of wpfts.forkserver, where they run)."""
+    where = ["--snakefile", str(REPO / "Snakefile"), "--directory", str(workdir)]
+    cmd = [sys.executable, "-m", "wpfts.launch", *where, *args]
     r = subprocess.run(cmd, capture_output=True, text=True, cwd=workdir)
     if check and r.returncode != 0:
         raise AssertionError(f"{' '.join(cmd)} failed ({r.returncode}):\n{r.stdout}\n{r.stderr}")
