@@ -124,6 +124,19 @@ def test_sigterm_to_the_jobs_process_reaches_the_child(server):
     assert p.wait(timeout=30) == 42
 
 
+def test_sigint_to_the_jobs_process_alone_is_not_passed_on(server):
+    """Ctrl-C reaches the child from the terminal (the run's process group): passed on by the job's process
+    too, it would be a wear loop's second stop request, which ends it inside its step."""
+    p = _job(server, "wait")
+    while not p.stdout.readline().startswith("ready"):
+        pass
+    p.send_signal(signal.SIGINT)
+    time.sleep(1.0)
+    assert p.poll() is None, "the job's process ended on SIGINT"
+    p.send_signal(signal.SIGTERM)
+    assert p.wait(timeout=30) == 42
+
+
 def test_a_jobs_process_killed_outright_takes_its_child_with_it(server):
     p = _job(server, "wait")
     child = int(p.stdout.readline().split()[1])

@@ -99,18 +99,13 @@ def delegate() -> int | None:
     if not path or path == "off" or "SLURM_JOB_ID" in os.environ:
         return None
     try:
+        started = started_boottime()
         sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
         sock.connect(path)
-    except OSError:
+    except (OSError, ValueError, IndexError, AttributeError):  # no server, or not Linux
         return None
     with sock:
-        request = {
-            "argv": sys.argv,
-            "cwd": os.getcwd(),
-            "env": dict(os.environ),
-            "path": sys.path,
-            "started": started_boottime(),
-        }
+        request = {"argv": sys.argv, "cwd": os.getcwd(), "env": dict(os.environ), "path": sys.path, "started": started}
         socket.send_fds(sock, [b"j"], [0, 1, 2])
         _send(sock, request)
         answer = _receive(sock)
@@ -126,6 +121,9 @@ def delegate() -> int | None:
 
         for s in (signal.SIGTERM, signal.SIGHUP):
             signal.signal(s, forward)
+        # Ctrl-C reaches the child from the terminal (it is in the run's process group): passed on as well, it
+        # would be a second stop request, which ends a wear loop inside its step instead of at its end
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
         done = _receive(sock)
     if done is None:
         print(f"wpfts: the fork server ended while it ran this job (its child {child})", file=sys.stderr)
