@@ -165,6 +165,16 @@ def process_age_s() -> float:
         return time.time() - psutil.Process().create_time()
 
 
+def peak_rss_mb() -> float:
+    """This process's peak resident memory, MB (Linux ``VmHWM``; a forked job's counts the pages it shares
+    with the fork server, as a fresh process counts its imports); NaN where it is not known."""
+    try:
+        with open("/proc/self/status") as f:
+            return next(int(line.split()[1]) for line in f if line.startswith("VmHWM:")) / 1024.0
+    except (OSError, StopIteration, ValueError, IndexError):
+        return float("nan")
+
+
 def run(snakemake, main):
     """Call ``main(snakemake)`` with logging to ``snakemake.log[0]``, the job recorded beside it; log and
     re-raise any error. A job run by hand (its record) logs to the terminal."""
@@ -191,4 +201,7 @@ def run(snakemake, main):
         log.error("rule %s failed:\n%s", snakemake.rule, traceback.format_exc())
         raise
     log.info("job time: %.2f s process start and imports, %.2f s the rule's work", started, time.perf_counter() - t0)
+    # the job's own figures: under the fork server, Snakemake's benchmark file measures the process that handed
+    # the job over, not the child that did the work (README, "Logs")
+    log.info("job resources: %.2f s CPU, %.0f MB peak resident memory", time.process_time(), peak_rss_mb())
     sys.stdout.flush()

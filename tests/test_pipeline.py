@@ -206,6 +206,12 @@ def test_run_outputs(test_run):
     ):
         assert (wd / "logs" / "test" / f"{rule}.log").is_file()
         assert (wd / "benchmarks" / "test" / f"{rule}.tsv").is_file()
+    # the jobs went through the fork server (wpfts.launch), none declined, and a job's log gives its own CPU
+    # time and memory (the benchmark file's are the hand-over process's: about 0.1 s and 25 MB)
+    assert "declined" not in (wd / ".snakemake" / "fork-server.log").read_text()
+    track = next((wd / "logs" / "test").glob("track_run*/baseline.log")).read_text()
+    cpu, rss = map(float, re.search(r"job resources: ([\d.]+) s CPU, ([\d.]+) MB peak", track).groups())
+    assert cpu > 0.3 and rss > 50.0, (cpu, rss)
     table = pd.read_parquet(res / "objectives" / "table.parquet")
     assert list(table.sid) == list(range(-1, 10)) and (table.status == "ok").all()
     for c in ("wt", "wf", "fsu", "Q", "H", "fde", "eta", "vcr", "Nmv", "CCI", "RD"):
