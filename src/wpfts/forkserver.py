@@ -194,7 +194,7 @@ class Server:
     def take(self, conn: socket.socket) -> None:
         """Read one job's request and fork its child, or decline it."""
         conn.settimeout(10.0)
-        fds = []
+        fds, pid = [], None
         try:
             _, fds, _, _ = socket.recv_fds(conn, 1, 3)
             request = _receive(conn)
@@ -215,6 +215,8 @@ class Server:
         except OSError as e:
             self.say(f"a job's request failed: {e}")
             conn.close()
+            if pid is not None and pid not in self.children:  # forked, but its job's process is gone
+                os.kill(pid, signal.SIGTERM)
         finally:
             for fd in fds:
                 os.close(fd)
