@@ -186,6 +186,7 @@ class Server:
         self.wake_r, self.wake_w = os.pipe()
         os.set_blocking(self.wake_w, False)
         self.gone: set[socket.socket] = set()  # connections of jobs killed while their child runs
+        self.kernels: CachedKernels | None = None  # set by the warm-up
         self.stopping = False
 
     def say(self, message: str) -> None:
@@ -204,7 +205,8 @@ class Server:
                 _send(conn, {"declined": differ})
                 conn.close()
                 return
-            sys.stdout.flush(), sys.stderr.flush(), self.log.flush()
+            for stream in (sys.stdout, sys.stderr, self.log):  # nothing buffered for the child to write again
+                stream.flush()
             pid = os.fork()
             if pid == 0:
                 self._child(request, fds, conn)  # never returns
@@ -295,7 +297,7 @@ class Server:
                 elif not r.recv(1):
                     self.abandoned(r)
             self.reap()
-            if n := refresh_kernels(self.say):
+            if self.kernels is not None and (n := self.kernels.load_new(self.say)):
                 self.say(f"loaded {n} more kernels (cached by the jobs meanwhile)")
         self.close()
 
@@ -354,51 +356,61 @@ def _dispatchers():
                 yield obj
 
 
-_index_stamps: dict[str, float] = {}
+class CachedKernels:
+    """The package's numba dispatchers with an on-disk cache (found once, after the warm-up's imports: a job's
+    own imports happen in its child) and the modification times of their cache indexes when last read."""
 
+    def __init__(self):
+        self.dispatchers = list(_dispatchers())
+        self.stamps: dict[str, int] = {}
+        self.failed = False
 
-def refresh_kernels(say) -> int:
-    """Load into this process every kernel numba has cached for this machine that is not loaded yet (the
-    overloads of each dispatcher's cache index whose file changed since the last call); the number loaded.
-    Nothing is compiled: a signature the cache does not hold (or holds for another CPU) is left for the job
-    that needs it, which compiles it as a fresh process would. numba's cache internals (0.68): a newer numba
-    that moved them only makes the warm-up load nothing (said once in the log)."""
-    import importlib
+    def load_new(self, say) -> int:
+        """Load into this process every kernel numba has cached for this machine that is not loaded yet (the
+        overloads of each cache index whose file changed since the last call); the number loaded. Nothing is
+        compiled: a signature the cache does not hold (or holds for another CPU) is left for the job that
+        needs it, which compiles it as a fresh process would. numba's cache internals (0.68): a newer numba
+        that moved them only makes the warm-up load nothing (said once in the log)."""
+        if self.failed:
+            return 0
+        import importlib
 
-    loaded = 0
-    try:
-        global_compiler_lock = importlib.import_module("numba.core.compiler_lock").global_compiler_lock
-
-        for disp in _dispatchers():
-            cache_file = disp._cache._cache_file
-            try:
-                stamp = os.stat(cache_file._index_path).st_mtime_ns
-            except FileNotFoundError:
-                continue
-            if _index_stamps.get(cache_file._index_path) == stamp:
-                continue
-            _index_stamps[cache_file._index_path] = stamp
-            magic = disp.targetctx.codegen().magic_tuple()
-            for key in cache_file._load_index():
-                sig = key[0]
-                if key[1] != magic or tuple(sig) in disp.overloads:
+        loaded = 0
+        try:
+            lock = importlib.import_module("numba.core.compiler_lock").global_compiler_lock
+            for disp in self.dispatchers:
+                index = disp._cache._cache_file
+                try:
+                    stamp = os.stat(index._index_path).st_mtime_ns
+                except FileNotFoundError:
                     continue
-                with global_compiler_lock:
-                    cres = disp._cache.load_overload(sig, disp.targetctx)
-                    if cres is None:
-                        continue
-                    if not cres.objectmode:
-                        disp.targetctx.insert_user_function(cres.entry_point, cres.fndesc, [cres.library])
-                    disp.add_overload(cres)
-                loaded += 1
-    except Exception as e:  # noqa: BLE001 - a warm-up that fails leaves the jobs to load their kernels
-        if not getattr(refresh_kernels, "failed", False):
+                if self.stamps.get(index._index_path) == stamp:
+                    continue
+                self.stamps[index._index_path] = stamp
+                magic = disp.targetctx.codegen().magic_tuple()
+                for key in index._load_index():
+                    if key[1] == magic and tuple(key[0]) not in disp.overloads:
+                        with lock:
+                            loaded += _load_overload(disp, key[0])
+        except Exception as e:  # noqa: BLE001 - a warm-up that fails leaves the jobs to load their kernels
             say(f"loading numba's cached kernels failed ({type(e).__name__}: {e}); the jobs load their own")
-            refresh_kernels.failed = True
-    return loaded
+            self.failed = True
+        return loaded
 
 
-def warm_up(scripts: str, say) -> None:
+def _load_overload(disp, sig) -> int:
+    """Add the cached overload ``sig`` to ``disp`` as its ``compile`` does on a cache hit; 1, or 0 if the
+    cache does not give it."""
+    cres = disp._cache.load_overload(sig, disp.targetctx)
+    if cres is None:
+        return 0
+    if not cres.objectmode:
+        disp.targetctx.insert_user_function(cres.entry_point, cres.fndesc, [cres.library])
+    disp.add_overload(cres)
+    return 1
+
+
+def warm_up(scripts: str, say) -> CachedKernels:
     """Import what Snakemake's preamble and the rule scripts import, then load the cached kernels."""
     import importlib
 
@@ -410,9 +422,11 @@ def warm_up(scripts: str, say) -> None:
         except Exception as e:  # noqa: BLE001 - the job that imports it says what is wrong
             say(f"import {name} failed ({type(e).__name__}: {e}); left to the jobs")
     t1 = time.perf_counter()
-    n = refresh_kernels(say)
+    kernels = CachedKernels()
+    n = kernels.load_new(say)
     t2 = time.perf_counter()
     say(f"warm: {len(modules)} modules imported in {t1 - t0:.2f} s, {n} kernels loaded in {t2 - t1:.2f} s")
+    return kernels
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -429,7 +443,7 @@ def main(argv: list[str] | None = None) -> int:
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C reaches the jobs; the launcher stops the server after
     signal.signal(signal.SIGCHLD, lambda signum, frame: None)  # wakes the loop (its wake-up fd) to reap a child
     server.say(f"listening on {socket_path} (pid {os.getpid()})")
-    warm_up(scripts, server.say)
+    server.kernels = warm_up(scripts, server.say)
     server.serve(parent)
     server.say("stopped")
     return 0

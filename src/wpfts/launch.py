@@ -28,12 +28,14 @@ import psutil
 
 from wpfts import forkserver
 
-#: Snakemake options after which its jobs do not run on this machine (a cluster's executor or profile), or do
-#: not run at all
+#: Snakemake options after which its jobs do not run on this machine (a cluster's profile), or do not run
+#: at all
 NO_LOCAL_JOBS = (
-    *("--executor", "-e", "--profile", "--workflow-profile"),
+    *("--profile", "--workflow-profile"),
     *("--dry-run", "--dryrun", "-n", "--lint", "--report", "--unlock", "--touch", "-t", "--help", "-h"),
 )
+#: the executor option: the jobs run here only with the local executor
+EXECUTOR = ("--executor", "-e")
 
 
 def snakemake_executable() -> str:
@@ -58,35 +60,34 @@ def signal_tree(pid: int, signum: int) -> list[int]:
     return sent
 
 
+def option(args: list[str], *names: str) -> str | None:
+    """The value of the first of Snakemake's options ``names`` in ``args`` (``--name value`` or
+    ``--name=value``), or None."""
+    for i, a in enumerate(args):
+        name, eq, value = a.partition("=")
+        if name in names:
+            return value if eq else (args[i + 1] if i + 1 < len(args) else "")
+    return None
+
+
 def workdir(args: list[str]) -> Path:
     """The working directory Snakemake's ``args`` name (``--directory``/``-d``), else the current one."""
-    for i, a in enumerate(args[:-1]):
-        if a in ("--directory", "-d"):
-            return Path(args[i + 1])
-    return Path(".")
+    return Path(option(args, "--directory", "-d") or ".")
 
 
 def jobs_run_here(args: list[str]) -> bool:
     """Whether Snakemake called with ``args`` runs its jobs on this machine (no executor but the local one, no
     profile, not a dry run)."""
-    for i, a in enumerate(args):
-        name, _, value = a.partition("=")
-        if name in ("--executor", "-e"):
-            value = value or (args[i + 1] if i + 1 < len(args) else "")
-            if value != "local":
-                return False
-        elif name in NO_LOCAL_JOBS:
-            return False
-    return True
+    if option(args, *EXECUTOR) not in (None, "local"):
+        return False
+    return not any(a.partition("=")[0] in NO_LOCAL_JOBS for a in args)
 
 
 def scripts_dir(args: list[str]) -> Path:
     """The rule scripts beside the Snakefile that ``args`` name (``--snakefile``/``-s``, else the one in the
     current directory)."""
-    for i, a in enumerate(args[:-1]):
-        if a in ("--snakefile", "-s"):
-            return Path(args[i + 1]).resolve().parent / "scripts"
-    return Path("scripts").resolve()
+    snakefile = option(args, "--snakefile", "-s")
+    return Path(snakefile).resolve().parent / "scripts" if snakefile else Path("scripts").resolve()
 
 
 @contextmanager
